@@ -1,0 +1,132 @@
+// Validation case: a traction-free circular hole under biaxial far-field stress (Kirsch).
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "iksph/analytic/kirsch.hpp"
+#include "iksph/core/material.hpp"
+#include "iksph/core/stepper.hpp"
+#include "iksph/scene/block.hpp"
+
+namespace iksph::cases {
+
+/// Parameters of the Kirsch case. Far-field stresses are compression positive
+/// magnitudes (as in the geomechanics literature); the code is tension positive.
+struct kirsch_parameters {
+  double young = 17e9, poisson = 0.14, density = 2600;  // the paper's rock
+  double radius = 0.05;                                 ///< hole radius a, m
+  double half_width = 0.4;       ///< plate half width b (square plate 2b x 2b), m
+  double sxx = 10e6, syy = 5e6;  ///< far field, Pa, compression positive
+  int cells_per_radius = 8;      ///< a / dx
+  double h_over_dx = 1.3;        ///< smoothing length / spacing
+  double cfl = 0.3;
+  double settle_tolerance = 1e-4;  ///< stop when the largest stress change per check < tol * |sxx|
+  std::size_t max_steps = 20000;
+  std::size_t check_every = 100;
+};
+
+/// One particle of the radial profile: radius, angle, SPH and closed-form stresses (compression +).
+struct kirsch_sample {
+  double r, theta, srr, stt, srr_exact, stt_exact;
+};
+
+struct kirsch_result {
+  double dx = 0;
+  double error_l2 = 0;  ///< relative L2 of (s_rr, s_tt) over a + 2dx <= r <= 4a
+  double error_rr = 0, error_tt = 0;
+  double error_fixed = 0;  ///< relative L2 of (s_rr, s_tt) over the fixed annulus 1.5a <= r <= 4a
+  std::size_t particles = 0, steps = 0;
+  double seconds = 0;
+  std::vector<kirsch_sample> samples;  ///< every particle in the annulus
+};
+
+/// Builds the plate (initialised to the far-field stress, held by a
+/// confining layer on all sides), relaxes it with dynamic relaxation until the
+/// stresses stop changing, and compares with the Kirsch closed form.
+/// `Config` must use iksph::stress_layer<2> as its boundary.
+template <class Config>
+kirsch_result run_kirsch(const kirsch_parameters& prm) {
+  using st = stepper<Config>;
+  const auto mat = elastic_material<>::from_young(prm.young, prm.poisson, prm.density);
+  const double a = prm.radius, b = prm.half_width, dx = a / prm.cells_per_radius;
+  const double h = prm.h_over_dx * dx;
+  auto blk =
+      scene::make_block<2>({{-b, -b}, {b, b}}, dx, mat.density, {{vector_t<double, 2>(0, 0), a}});
+  tensor_t<double, 2> far;
+  far << -prm.sxx, 0, 0, -prm.syy;
+  const auto kernel = typename Config::kernel(h);
+  const int layers = static_cast<int>(std::ceil(kernel.support() / dx));
+  auto layer = scene::add_stress_layer(blk, scene::all_sides, layers, far);
+  // The sides carry the Kirsch stress itself, so the finite plate has the
+  // infinite plate's solution and only the SPH error is measured.
+  for (std::size_t k = 0; k < blk.particles.boundary_count(); ++k) {
+    const auto& xg = blk.particles.x[blk.particles.n_real + k];
+    const double r = xg.norm(), th = std::atan2(xg[1], xg[0]), c = std::cos(th), sn = std::sin(th);
+    const auto ex = analytic::kirsch(a, 0.0, prm.sxx, prm.syy, r, th);
+    tensor_t<double, 2> sg;  // polar -> Cartesian, back to tension positive
+    sg(0, 0) = -(c * c * ex.rr + sn * sn * ex.tt - 2 * c * sn * ex.rt);
+    sg(1, 1) = -(sn * sn * ex.rr + c * c * ex.tt + 2 * c * sn * ex.rt);
+    sg(0, 1) = sg(1, 0) = -((ex.rr - ex.tt) * c * sn + ex.rt * (c * c - sn * sn));
+    layer.sigma_particle.push_back(sg);
+  }
+  const typename Config::eos eos(mat.bulk_modulus(), mat.density);
+  scene::set_uniform_stress(blk.particles, eos, far, -prm.poisson * (prm.sxx + prm.syy));
+
+  typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
+                            typename Config::integrator(prm.cfl)};
+  pol.boundary = layer;
+  // Dynamic relaxation: damping near critical for the lowest mode of the plate.
+  pol.integrator.set_damping(2 * 3.14159265358979 * mat.s_wave_speed() / (2 * b));
+  const auto t0 = std::chrono::steady_clock::now();
+  st s(std::move(blk.particles), pol);
+
+  kirsch_result res;
+  res.dx = dx;
+  res.particles = s.particles().n_real;
+  std::vector<double> last(s.particles().n_real, 0);
+  while (s.step_count() < prm.max_steps) {
+    s.run(prm.check_every);
+    double change = 0;
+    for (std::size_t i = 0; i < s.particles().n_real; ++i) {
+      const double v = s.particles().stress(i).norm();
+      change = std::max(change, std::abs(v - last[i]));
+      last[i] = v;
+    }
+    if (change < prm.settle_tolerance * prm.sxx) break;
+  }
+  res.steps = s.step_count();
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  double num = 0, den = 0, nrr = 0, drr = 0, ntt = 0, dtt = 0, nfix = 0, dfix = 0;
+  const auto& ps = s.particles();
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    const double x = ps.x0[i][0], y = ps.x0[i][1], r = std::hypot(x, y);
+    if (r < a + 2 * dx || r > 4 * a) continue;
+    const double th = std::atan2(y, x), c = std::cos(th), sn = std::sin(th);
+    const tensor_t<double, 2> sg = -ps.stress(i);  // compression positive
+    const double srr = c * c * sg(0, 0) + 2 * c * sn * sg(0, 1) + sn * sn * sg(1, 1);
+    const double stt = sn * sn * sg(0, 0) - 2 * c * sn * sg(0, 1) + c * c * sg(1, 1);
+    const auto ex = analytic::kirsch(a, 0.0, prm.sxx, prm.syy, r, th);
+    res.samples.push_back({r, th, srr, stt, ex.rr, ex.tt});
+    if (r >= 1.5 * a) {
+      nfix += (srr - ex.rr) * (srr - ex.rr) + (stt - ex.tt) * (stt - ex.tt);
+      dfix += ex.rr * ex.rr + ex.tt * ex.tt;
+    }
+    nrr += (srr - ex.rr) * (srr - ex.rr);
+    drr += ex.rr * ex.rr;
+    ntt += (stt - ex.tt) * (stt - ex.tt);
+    dtt += ex.tt * ex.tt;
+  }
+  num = nrr + ntt;
+  den = drr + dtt;
+  res.error_l2 = std::sqrt(num / den);
+  res.error_rr = std::sqrt(nrr / drr);
+  res.error_tt = std::sqrt(ntt / dtt);
+  res.error_fixed = std::sqrt(nfix / dfix);
+  return res;
+}
+
+}  // namespace iksph::cases

@@ -1,0 +1,62 @@
+// Configuration bundles: named policy aliases composed into a stepper, and their checks.
+#pragma once
+
+#include "iksph/boundary/concept.hpp"
+#include "iksph/core/particles.hpp"
+#include "iksph/correction/concept.hpp"
+#include "iksph/eos/concept.hpp"
+#include "iksph/hourglass/concept.hpp"
+#include "iksph/integrate/concept.hpp"
+#include "iksph/kernel/concept.hpp"
+#include "iksph/search/concept.hpp"
+#include "iksph/stabilisation/concept.hpp"
+#include "iksph/stress/concept.hpp"
+#include "iksph/viscosity/concept.hpp"
+
+namespace iksph {
+
+/// A configuration is a struct of named aliases (see presets/elastic_solid.hpp):
+///   scalar_type, dimension, kernel, eos, stress_model, viscosity,
+///   artificial_stress, correction, hourglass, neighbour_search, integrator, boundary.
+/// Derive from a preset and override one slot:
+///   struct mine : presets::elastic_solid<2> { using kernel = wendland_c2<2>; };
+/// `check_config<C>()` states each requirement with a message naming the
+/// concept and its header, so a wrong slot fails with a readable error.
+template <class C>
+consteval bool check_config() {
+  using S = typename C::scalar_type;
+  constexpr int D = C::dimension;
+  static_assert(D == 2 || D == 3, "Config::dimension must be 2 or 3");
+  static_assert(Kernel<typename C::kernel>,
+                "Config::kernel must model iksph::Kernel (iksph/kernel/concept.hpp)");
+  static_assert(C::kernel::dimension == D, "Config::kernel must have the Config's dimension");
+  static_assert(EquationOfState<typename C::eos>,
+                "Config::eos must model iksph::EquationOfState (iksph/eos/concept.hpp)");
+  static_assert(StressModel<typename C::stress_model>,
+                "Config::stress_model must model iksph::StressModel (iksph/stress/concept.hpp)");
+  static_assert(C::stress_model::dimension == D,
+                "Config::stress_model must have the Config's dimension");
+  static_assert(
+      ArtificialViscosity<typename C::viscosity>,
+      "Config::viscosity must model iksph::ArtificialViscosity (iksph/viscosity/concept.hpp)");
+  static_assert(ArtificialStress<typename C::artificial_stress>,
+                "Config::artificial_stress must model iksph::ArtificialStress "
+                "(iksph/stabilisation/concept.hpp)");
+  static_assert(
+      GradientCorrection<typename C::correction>,
+      "Config::correction must model iksph::GradientCorrection (iksph/correction/concept.hpp)");
+  static_assert(
+      HourglassControl<typename C::hourglass>,
+      "Config::hourglass must model iksph::HourglassControl (iksph/hourglass/concept.hpp)");
+  static_assert(
+      NeighbourSearch<typename C::neighbour_search, S, D>,
+      "Config::neighbour_search must model iksph::NeighbourSearch (iksph/search/concept.hpp)");
+  static_assert(
+      TimeIntegrator<typename C::integrator>,
+      "Config::integrator must model iksph::TimeIntegrator (iksph/integrate/concept.hpp)");
+  static_assert(Boundary<typename C::boundary, particle_set<D, S>>,
+                "Config::boundary must model iksph::Boundary (iksph/boundary/concept.hpp)");
+  return true;
+}
+
+}  // namespace iksph

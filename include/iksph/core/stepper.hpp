@@ -1,0 +1,411 @@
+// The generic SPH stepper for solids: continuity, momentum, energy and motion (paper Eq. 1).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "iksph/core/config.hpp"
+#include "iksph/core/particles.hpp"
+#include "iksph/core/types.hpp"
+#include "iksph/detail/openmp.hpp"
+#include "iksph/search/neighbour_list.hpp"
+
+namespace iksph {
+
+/// Run-time options of a stepper that belong to no single policy.
+template <class Scalar, int Dim>
+struct stepper_options {
+  /// Verlet skin added to the kernel support, as a multiple of h (>= 0).
+  /// Lists are rebuilt when a particle moved more than half the skin.
+  Scalar skin_factor = Scalar(0.3);
+  /// Fixed time step in s; 0 selects the CFL step of the integrator.
+  Scalar fixed_dt = 0;
+  /// Body force per unit mass (gravity), m/s^2.
+  vector_t<Scalar, Dim> body_force = vector_t<Scalar, Dim>::Zero();
+};
+
+/// One SPH solid advanced in time with the policies of `Config`.
+///
+/// Equations (tension-positive stress sigma = -p I + tau, Sect. 2 of the paper):
+/// - velocity gradient  L_i = sum_j V_j (v_j - v_i) (x) B_i grad_i W_ij  (B = I
+///   without correction);
+/// - continuity   drho_i/dt = -rho_i tr L_i;
+/// - momentum     dv_i/dt = sum_j m_j (sigma_i B_i/rho_i^2 + sigma_j B_j/rho_j^2
+///                         - Pi_ij I + f_ij^n (R_i + R_j)) grad_i W_ij + g;
+///   with the same B as the velocity gradient (B = I for boundary particles):
+///   the force is then the exact gradient of the discrete elastic energy
+///   (variationally consistent, Bonet & Lok 1999), so energy is conserved and
+///   linear momentum stays exact (the pair force is antisymmetric);
+/// - energy       de_i/dt = sigma_i : D_i / rho_i + viscous heating (only
+///                when the EOS reads energy);
+/// - deviatoric stress by the stress model, pressure by the EOS;
+/// - motion       dx_i/dt = v_i.
+/// The continuity and energy forms differ from the paper's pair sums only by
+/// rho_i/rho_j = 1 + O(strain); docs/theory.md maps each equation to code.
+///
+/// Every pair loop is a gather over the particles i it writes, so results are
+/// bit-identical for any thread count.
+template <class Config>
+class stepper {
+  static_assert(check_config<Config>());
+
+ public:
+  using config_type = Config;
+  using scalar_type = typename Config::scalar_type;
+  static constexpr int dimension = Config::dimension;
+  using particles_type = particle_set<dimension, scalar_type>;
+  using vector_type = vector_t<scalar_type, dimension>;
+  using tensor_type = tensor_t<scalar_type, dimension>;
+  using kernel_type = typename Config::kernel;
+  using eos_type = typename Config::eos;
+  using stress_model_type = typename Config::stress_model;
+  using viscosity_type = typename Config::viscosity;
+  using artificial_stress_type = typename Config::artificial_stress;
+  using correction_type = typename Config::correction;
+  using hourglass_type = typename Config::hourglass;
+  using search_type = typename Config::neighbour_search;
+  using integrator_type = typename Config::integrator;
+  using boundary_type = typename Config::boundary;
+  using options_type = stepper_options<scalar_type, dimension>;
+
+  static constexpr bool has_energy = eos_type::uses_energy;
+  static constexpr bool has_viscosity = viscosity_type::enabled;
+  static constexpr bool has_artificial_stress = artificial_stress_type::enabled;
+  static constexpr bool has_correction = correction_type::enabled;
+  static constexpr bool has_hourglass = hourglass_type::enabled;
+  static constexpr bool has_boundary = boundary_type::enabled;
+
+  /// The policy objects, by slot name. Empty ("off") policies take no space.
+  struct policies {
+    kernel_type kernel;
+    eos_type eos;
+    stress_model_type stress;
+    integrator_type integrator = integrator_type{};
+    [[no_unique_address]] viscosity_type viscosity = viscosity_type{};
+    [[no_unique_address]] artificial_stress_type artificial_stress = artificial_stress_type{};
+    [[no_unique_address]] correction_type correction = correction_type{};
+    [[no_unique_address]] hourglass_type hourglass = hourglass_type{};
+    [[no_unique_address]] boundary_type boundary = boundary_type{};
+    [[no_unique_address]] search_type search = search_type{};
+  };
+
+  /// Takes the particles (validated) and the policies; computes the initial
+  /// neighbour lists, stresses and forces. Throws std::invalid_argument on
+  /// inconsistent input, naming the field.
+  stepper(particles_type particles, policies pol, options_type opt = {})
+      : ps_(std::move(particles)), pol_(std::move(pol)), opt_(opt) {
+    ps_.validate();
+    if (!(opt_.skin_factor >= 0) || !std::isfinite(opt_.skin_factor))
+      throw std::invalid_argument("stepper: 'skin_factor' must be finite and >= 0");
+    if (!(opt_.fixed_dt >= 0) || !std::isfinite(opt_.fixed_dt))
+      throw std::invalid_argument("stepper: 'fixed_dt' must be finite and >= 0 s (0 = CFL)");
+    if constexpr (requires { pol_.viscosity.validate(); }) pol_.viscosity.validate();
+    if constexpr (!has_boundary) {
+      if (ps_.boundary_count() != 0)
+        throw std::invalid_argument(
+            "stepper: the particle set has boundary particles but Config::boundary is no_boundary");
+    }
+    const std::size_t n = ps_.size(), nr = ps_.n_real;
+    a_.assign(nr, vector_type::Zero());
+    l_.assign(nr, tensor_type::Zero());
+    s_rho2_.assign(n, tensor_type::Zero());
+    vol_.assign(n, scalar_type(0));
+    if constexpr (has_artificial_stress) r_.assign(n, tensor_type::Zero());
+    if constexpr (has_correction) b_.assign(nr, tensor_type::Identity());
+    if constexpr (has_hourglass) f_.assign(nr, tensor_type::Identity());
+    if constexpr (has_energy && has_viscosity) heat_.assign(nr, scalar_type(0));
+    c_ = std::sqrt((pol_.eos.bulk_modulus() + scalar_type(4) / 3 * pol_.stress.shear_modulus()) /
+                   pol_.eos.reference_density());
+    h_ = pol_.kernel.h();
+    if constexpr (has_hourglass) {
+      const scalar_type k = pol_.eos.bulk_modulus(), g = pol_.stress.shear_modulus();
+      hg_k_ = pol_.hourglass.stiffness(9 * k * g / (3 * k + g));
+    }
+    support2_ = pol_.kernel.support() * pol_.kernel.support();
+    if constexpr (has_artificial_stress) {
+      const scalar_type w_dx = pol_.kernel.value(pol_.artificial_stress.spacing(h_));
+      if (!(w_dx > 0))
+        throw std::invalid_argument(
+            "stepper: 'artificial_stress.spacing(h)' must lie inside the kernel support");
+      inv_w_dx_ = 1 / w_dx;
+    }
+    apply_boundary();
+    rebuild_neighbours();
+    if constexpr (has_correction) velocity_gradient_pass();
+    refresh_derived(0, n);
+    compute_forces();
+  }
+
+  // ---- driving --------------------------------------------------------------
+
+  /// Advances one step with the CFL (or fixed) time step; returns dt in s.
+  scalar_type step() {
+    const scalar_type dt = next_dt();
+    pol_.integrator.advance(*this, dt);
+    ++step_;
+    return dt;
+  }
+
+  /// Advances `n` steps.
+  void run(std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) step();
+  }
+
+  /// The time step the next `step()` takes: the fixed one, or
+  /// min(C h / (c_p + max|v|), C sqrt(h / max|a|)), s.
+  [[nodiscard]] scalar_type next_dt() const {
+    if (opt_.fixed_dt > 0) return opt_.fixed_dt;
+    scalar_type v2 = 0, a2 = 0;
+    const std::size_t nr = ps_.n_real;
+    for (std::size_t i = 0; i < nr; ++i) {
+      v2 = std::max(v2, ps_.v[i].squaredNorm());
+      a2 = std::max(a2, a_[i].squaredNorm());
+    }
+    const scalar_type cfl = pol_.integrator.cfl();
+    scalar_type dt = cfl * h_ / (c_ + std::sqrt(v2));
+    if (a2 > 0) dt = std::min(dt, cfl * std::sqrt(h_ / std::sqrt(a2)));
+    return dt;
+  }
+
+  // ---- operations used by integrators (StepperOperations) ------------------
+
+  /// v += dt (a - gamma v) for real particles; constraints and boundary re-applied.
+  void kick(scalar_type dt) {
+    const scalar_type gamma = pol_.integrator.damping();
+    const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps_.n_real);
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t i = 0; i < nr; ++i) {
+      vector_type& v = ps_.v[i];
+      v += dt * (a_[i] - gamma * v);
+      if (const std::uint8_t f = ps_.fixed[i])
+        for (int d = 0; d < dimension; ++d)
+          if (f & (1u << d)) v[d] = 0;
+    }
+    apply_boundary();
+  }
+
+  /// x += dt v (all particles); advances the time; refreshes boundary particles and, when a
+  /// particle moved more than half the skin, the neighbour lists.
+  void drift(scalar_type dt) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(ps_.size());
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t i = 0; i < n; ++i) ps_.x[i] += dt * ps_.v[i];
+    t_ += dt;
+    apply_boundary();
+    if (max_displacement2() > skin_half2_) rebuild_neighbours();
+  }
+
+  /// Velocity-gradient pass, then density, stress and energy advanced by dt.
+  void update_material(scalar_type dt) {
+    velocity_gradient_pass();
+    const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps_.n_real);
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t i = 0; i < nr; ++i) advance_particle(static_cast<std::size_t>(i), dt);
+    refresh_derived(0, ps_.size());
+  }
+
+  /// Momentum pass: a_i = dv_i/dt at the current positions, velocities, stresses.
+  void compute_forces() {
+    const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps_.n_real);
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t i = 0; i < nr; ++i) a_[i] = acceleration_of(static_cast<std::size_t>(i));
+  }
+
+  // ---- state and diagnostics -----------------------------------------------
+
+  [[nodiscard]] const particles_type& particles() const noexcept { return ps_; }
+  [[nodiscard]] const policies& policy() const noexcept { return pol_; }
+  /// Mutable policies (e.g. to change the damping or the confining stress
+  /// between steps). Changing the kernel's h is not supported.
+  [[nodiscard]] policies& policy() noexcept { return pol_; }
+  [[nodiscard]] const options_type& options() const noexcept { return opt_; }
+  [[nodiscard]] scalar_type time() const noexcept { return t_; }
+  [[nodiscard]] std::size_t step_count() const noexcept { return step_; }
+  [[nodiscard]] std::size_t neighbour_rebuilds() const noexcept { return rebuilds_; }
+  [[nodiscard]] const neighbour_list& neighbours() const noexcept { return nl_; }
+  [[nodiscard]] std::span<const vector_type> accelerations() const noexcept { return a_; }
+  [[nodiscard]] std::span<const tensor_type> velocity_gradients() const noexcept { return l_; }
+  /// P-wave speed sqrt((K + 4G/3)/rho0) used by the time step and the viscosity, m/s.
+  [[nodiscard]] scalar_type wave_speed() const noexcept { return c_; }
+
+  /// Sets the velocity of real particle i (e.g. an initial condition), m/s.
+  void set_velocity(std::size_t i, const vector_type& v) {
+    ps_.v.at(i) = v;
+    apply_boundary();
+  }
+
+  /// Total kinetic energy sum m |v|^2 / 2 of real particles, J (J/m in 2D).
+  [[nodiscard]] scalar_type kinetic_energy() const {
+    scalar_type k = 0;
+    for (std::size_t i = 0; i < ps_.n_real; ++i) k += ps_.mass[i] * ps_.v[i].squaredNorm();
+    return k / 2;
+  }
+
+  /// Stored elastic energy of linear isotropic elasticity,
+  /// sum V_i (p^2 / (2K) + tau:tau / (4G)) over real particles (tau including
+  /// tau_zz in plane strain), J (J/m in 2D). Exact for the linear EOS.
+  [[nodiscard]] scalar_type elastic_energy() const {
+    const scalar_type k = pol_.eos.bulk_modulus(), g = pol_.stress.shear_modulus();
+    scalar_type u = 0;
+    for (std::size_t i = 0; i < ps_.n_real; ++i) {
+      scalar_type tt = ps_.tau[i].squaredNorm();
+      if constexpr (dimension == 2) tt += ps_.tau_zz[i] * ps_.tau_zz[i];
+      u += ps_.mass[i] / ps_.rho[i] * (ps_.p[i] * ps_.p[i] / (2 * k) + tt / (4 * g));
+    }
+    return u;
+  }
+
+  /// Total linear momentum sum m v of real particles, kg m/s.
+  [[nodiscard]] vector_type momentum() const {
+    vector_type m = vector_type::Zero();
+    for (std::size_t i = 0; i < ps_.n_real; ++i) m += ps_.mass[i] * ps_.v[i];
+    return m;
+  }
+
+ private:
+  void apply_boundary() {
+    if constexpr (has_boundary) pol_.boundary.apply(ps_, l_, t_, step_);
+  }
+
+  void rebuild_neighbours() {
+    const scalar_type skin = opt_.skin_factor * h_;
+    const scalar_type radius = pol_.kernel.support() + skin;
+    pol_.search.build(std::span<const vector_type>(ps_.x), ps_.n_real, radius, nl_);
+    x_build_ = ps_.x;
+    skin_half2_ = skin * skin / 4;
+    ++rebuilds_;
+  }
+
+  [[nodiscard]] scalar_type max_displacement2() const {
+    scalar_type m = 0;
+    for (std::size_t i = 0; i < ps_.size(); ++i)
+      m = std::max(m, (ps_.x[i] - x_build_[i]).squaredNorm());
+    return m;
+  }
+
+  /// Volumes, sigma/rho^2 and artificial-stress tensors of particles [b, e).
+  void refresh_derived(std::size_t b, std::size_t e) {
+    const std::ptrdiff_t lo = static_cast<std::ptrdiff_t>(b), hi = static_cast<std::ptrdiff_t>(e);
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t k = lo; k < hi; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      const scalar_type rho = ps_.rho[i];
+      vol_[i] = ps_.mass[i] / rho;
+      const tensor_type sigma = ps_.tau[i] - ps_.p[i] * tensor_type::Identity();
+      if constexpr (has_correction) {
+        if (i < ps_.n_real)
+          s_rho2_[i].noalias() = sigma * b_[i] / (rho * rho);
+        else
+          s_rho2_[i] = sigma / (rho * rho);
+      } else {
+        s_rho2_[i] = sigma / (rho * rho);
+      }
+      if constexpr (has_artificial_stress) r_[i] = pol_.artificial_stress.particle_term(sigma, rho);
+    }
+  }
+
+  void velocity_gradient_pass() {
+    const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps_.n_real);
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t k = 0; k < nr; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      const vector_type xi = ps_.x[i], vi = ps_.v[i];
+      tensor_type a = tensor_type::Zero(), m = tensor_type::Zero();
+      for (const index_type j : nl_(static_cast<index_type>(i))) {
+        const vector_type dx = xi - ps_.x[j];
+        const scalar_type r2 = dx.squaredNorm();
+        if (r2 >= support2_) continue;
+        const vector_type gw = pol_.kernel.gradient_over_r(std::sqrt(r2)) * dx;
+        const vector_type vgw = vol_[j] * gw;
+        a.noalias() += (ps_.v[j] - vi) * vgw.transpose();
+        if constexpr (has_correction) m.noalias() -= vgw * dx.transpose();
+      }
+      if constexpr (has_correction) {
+        b_[i] = pol_.correction.correction_matrix(m);
+        l_[i].noalias() = a * b_[i].transpose();
+      } else {
+        l_[i] = a;
+      }
+    }
+  }
+
+  /// Continuity, stress and energy of real particle i advanced by dt from l_[i].
+  void advance_particle(std::size_t i, scalar_type dt) {
+    const tensor_type& l = l_[i];
+    const scalar_type div_v = l.trace();
+    if constexpr (has_energy) {
+      const tensor_type sigma = ps_.tau[i] - ps_.p[i] * tensor_type::Identity();
+      scalar_type power = (sigma.array() * l.array()).sum() / ps_.rho[i];
+      if constexpr (has_viscosity) power += heat_[i];
+      ps_.e[i] += dt * power;
+    }
+    const deviatoric_rate<scalar_type, dimension> r =
+        pol_.stress.rate(l, ps_.tau[i], dimension == 2 ? ps_.tau_zz[i] : scalar_type(0));
+    if constexpr (has_hourglass) f_[i] += dt * l * f_[i];
+    ps_.tau[i] += dt * r.in_plane;
+    if constexpr (dimension == 2) ps_.tau_zz[i] += dt * r.zz;
+    ps_.rho[i] *= 1 - dt * div_v;
+    ps_.p[i] = pol_.eos.pressure(ps_.rho[i], ps_.e[i]);
+  }
+
+  [[nodiscard]] vector_type acceleration_of(std::size_t i) {
+    const vector_type xi = ps_.x[i];
+    const tensor_type si = s_rho2_[i];
+    vector_type acc = vector_type::Zero();
+    scalar_type heat = 0;
+    for (const index_type j : nl_(static_cast<index_type>(i))) {
+      const vector_type dx = xi - ps_.x[j];
+      const scalar_type r2 = dx.squaredNorm();
+      if (r2 >= support2_) continue;
+      const scalar_type r = std::sqrt(r2);
+      const vector_type gw = pol_.kernel.gradient_over_r(r) * dx;
+      tensor_type t = si + s_rho2_[j];
+      if constexpr (has_artificial_stress)
+        t += pol_.artificial_stress.pair_factor(pol_.kernel.value(r) * inv_w_dx_) * (r_[i] + r_[j]);
+      vector_type f = t * gw;
+      if constexpr (has_viscosity) {
+        const vector_type vij = ps_.v[i] - ps_.v[j];
+        const scalar_type pi = pol_.viscosity.pi(vij.dot(dx), r2, h_, c_,
+                                                 scalar_type(0.5) * (ps_.rho[i] + ps_.rho[j]));
+        f -= pi * gw;
+        if constexpr (has_energy) heat += ps_.mass[j] * pi * vij.dot(gw);
+      }
+      if constexpr (has_hourglass) {
+        if (j < ps_.n_real) {
+          const vector_type err = scalar_type(0.5) * (f_[i] + f_[j]) * (ps_.x0[j] - ps_.x0[i]) + dx;
+          // m_j * k W e / (rho_i rho_j r^2) = k V_j W e / (rho_i r^2)
+          f -= hg_k_ * pol_.kernel.value(r) / (ps_.rho[i] * ps_.rho[j] * r2) * err;
+        }
+      }
+      acc.noalias() += ps_.mass[j] * f;
+    }
+    if constexpr (has_energy && has_viscosity) heat_[i] = scalar_type(0.5) * heat;
+    return acc + opt_.body_force;
+  }
+
+  particles_type ps_;
+  policies pol_;
+  options_type opt_;
+  neighbour_list nl_;
+  std::vector<vector_type> a_;       // acceleration of real particles, m/s^2
+  std::vector<tensor_type> l_;       // velocity gradient of real particles, 1/s
+  std::vector<tensor_type> s_rho2_;  // sigma B / rho^2 of all particles (B = I when uncorrected)
+  std::vector<tensor_type> b_;       // gradient correction B of real particles (only when enabled)
+  std::vector<scalar_type> vol_;     // m / rho of all particles, m^3
+  std::vector<tensor_type> r_;       // artificial stress (only when enabled)
+  std::vector<scalar_type> heat_;    // viscous heating rate (only with energy and viscosity)
+  std::vector<tensor_type>
+      f_;  // deformation gradient of real particles (only with hourglass control)
+  std::vector<vector_type> x_build_;  // positions at the last neighbour build
+  scalar_type t_ = 0, c_ = 0, h_ = 0, hg_k_ = 0, support2_ = 0, skin_half2_ = 0, inv_w_dx_ = 0;
+  std::size_t step_ = 0, rebuilds_ = 0;
+};
+
+}  // namespace iksph

@@ -1,0 +1,9 @@
+// Packaging test: compiles against the vendored iksph source tree and prints the library version.
+#include <iostream>
+
+#include <iksph/iksph.hpp>
+
+int main() {
+  std::cout << "iksph " << iksph::version_string << '\n';
+  return 0;
+}
