@@ -23,11 +23,15 @@ exe=build/release/examples/kirsch_hole
 
 mkdir -p results
 export IKSPH_RESULTS_DIR="$PWD/results"
+# Idle OpenMP threads sleep instead of spinning (a shared 2-core machine otherwise slows 10x).
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 echo "main_job: running $exe (outputs in results/)"
 "$exe" "$@" 2>&1 | tee results/kirsch_hole.log
 
 # Optional post-processing (plots) next to the example.
 if [[ -f examples/kirsch_hole.py ]]; then
-  python3 examples/kirsch_hole.py "$IKSPH_RESULTS_DIR"
+  py=python3
+  [[ -x /usr/bin/python3 ]] && py=/usr/bin/python3  # Debian's, with numpy and matplotlib
+  "$py" examples/kirsch_hole.py "$IKSPH_RESULTS_DIR"
 fi
 echo "main_job: done; results in $IKSPH_RESULTS_DIR"

@@ -9,6 +9,7 @@
 #include "iksph/analytic/kirsch.hpp"
 #include "iksph/core/material.hpp"
 #include "iksph/core/stepper.hpp"
+#include "iksph/fracture/state.hpp"
 #include "iksph/scene/block.hpp"
 
 namespace iksph::cases {
@@ -20,8 +21,13 @@ struct kirsch_parameters {
   double radius = 0.05;                                 ///< hole radius a, m
   double half_width = 0.4;       ///< plate half width b (square plate 2b x 2b), m
   double sxx = 10e6, syy = 5e6;  ///< far field, Pa, compression positive
-  int cells_per_radius = 8;      ///< a / dx
-  double h_over_dx = 1.3;        ///< smoothing length / spacing
+  double wall_pressure = 0;      ///< hole pressure p_w, Pa (needs water_filled)
+  /// Fill the hole with water particles at p_w (the 2P-IKSPH load, paper
+  /// Eq. 6-9) instead of leaving it empty; Config needs a fluid_loading with
+  /// a `schedule` (two_phase_loading).
+  bool water_filled = false;
+  int cells_per_radius = 8;  ///< a / dx
+  double h_over_dx = 1.3;    ///< smoothing length / spacing
   double cfl = 0.3;
   double settle_tolerance = 1e-4;  ///< stop when the largest stress change per check < tol * |sxx|
   std::size_t max_steps = 20000;
@@ -53,8 +59,13 @@ kirsch_result run_kirsch(const kirsch_parameters& prm) {
   const auto mat = elastic_material<>::from_young(prm.young, prm.poisson, prm.density);
   const double a = prm.radius, b = prm.half_width, dx = a / prm.cells_per_radius;
   const double h = prm.h_over_dx * dx;
-  auto blk =
-      scene::make_block<2>({{-b, -b}, {b, b}}, dx, mat.density, {{vector_t<double, 2>(0, 0), a}});
+  std::vector<scene::circular_hole<2>> holes;
+  if (!prm.water_filled) holes.push_back({vector_t<double, 2>(0, 0), a});
+  auto blk = scene::make_block<2>({{-b, -b}, {b, b}}, dx, mat.density, holes);
+  if (prm.water_filled)
+    for (std::size_t i = 0; i < blk.particles.n_real; ++i)
+      if (blk.particles.x[i].norm() < a)
+        blk.particles.state[i] = static_cast<std::uint8_t>(particle_state::water);
   tensor_t<double, 2> far;
   far << -prm.sxx, 0, 0, -prm.syy;
   const auto kernel = typename Config::kernel(h);
@@ -65,7 +76,7 @@ kirsch_result run_kirsch(const kirsch_parameters& prm) {
   for (std::size_t k = 0; k < blk.particles.boundary_count(); ++k) {
     const auto& xg = blk.particles.x[blk.particles.n_real + k];
     const double r = xg.norm(), th = std::atan2(xg[1], xg[0]), c = std::cos(th), sn = std::sin(th);
-    const auto ex = analytic::kirsch(a, 0.0, prm.sxx, prm.syy, r, th);
+    const auto ex = analytic::kirsch(a, prm.wall_pressure, prm.sxx, prm.syy, r, th);
     tensor_t<double, 2> sg;  // polar -> Cartesian, back to tension positive
     sg(0, 0) = -(c * c * ex.rr + sn * sn * ex.tt - 2 * c * sn * ex.rt);
     sg(1, 1) = -(sn * sn * ex.rr + c * c * ex.tt + 2 * c * sn * ex.rt);
@@ -78,6 +89,11 @@ kirsch_result run_kirsch(const kirsch_parameters& prm) {
   typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
                             typename Config::integrator(prm.cfl)};
   pol.boundary = layer;
+  if constexpr (requires { pol.fluid_loading.schedule; }) {
+    pol.fluid_loading.schedule.balance_steps = 0;
+    pol.fluid_loading.schedule.rate = 0;
+    pol.fluid_loading.schedule.initial_pressure = prm.wall_pressure;
+  }
   // Dynamic relaxation: damping near critical for the lowest mode of the plate.
   pol.integrator.set_damping(2 * 3.14159265358979 * mat.s_wave_speed() / (2 * b));
   const auto t0 = std::chrono::steady_clock::now();
@@ -109,7 +125,7 @@ kirsch_result run_kirsch(const kirsch_parameters& prm) {
     const tensor_t<double, 2> sg = -ps.stress(i);  // compression positive
     const double srr = c * c * sg(0, 0) + 2 * c * sn * sg(0, 1) + sn * sn * sg(1, 1);
     const double stt = sn * sn * sg(0, 0) - 2 * c * sn * sg(0, 1) + c * c * sg(1, 1);
-    const auto ex = analytic::kirsch(a, 0.0, prm.sxx, prm.syy, r, th);
+    const auto ex = analytic::kirsch(a, prm.wall_pressure, prm.sxx, prm.syy, r, th);
     res.samples.push_back({r, th, srr, stt, ex.rr, ex.tt});
     if (r >= 1.5 * a) {
       nfix += (srr - ex.rr) * (srr - ex.rr) + (stt - ex.tt) * (stt - ex.tt);

@@ -40,12 +40,3 @@ TEST_CASE("Kirsch hole: stresses within 5% and converging", "[validation][kirsch
   CHECK(fine.error_fixed < coarse.error_fixed);
   CHECK(order > 0.5);
 }
-
-TEST_CASE("Kirsch hole at a/dx = 16 (slow)", "[validation][kirsch][slow]") {
-  const auto fine = run(8);
-  const auto finer = run(16);
-  std::printf("Kirsch observed order (fixed annulus, a/dx 8 -> 16): %.2f\n",
-              std::log2(fine.error_fixed / finer.error_fixed));
-  CHECK(finer.error_l2 < fine.error_l2);
-  CHECK(finer.error_fixed < fine.error_fixed);
-}

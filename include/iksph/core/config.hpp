@@ -5,9 +5,12 @@
 #include "iksph/core/particles.hpp"
 #include "iksph/correction/concept.hpp"
 #include "iksph/eos/concept.hpp"
+#include "iksph/fracture/concept.hpp"
+#include "iksph/fracture/pair_rule.hpp"
 #include "iksph/hourglass/concept.hpp"
 #include "iksph/integrate/concept.hpp"
 #include "iksph/kernel/concept.hpp"
+#include "iksph/loading/concept.hpp"
 #include "iksph/search/concept.hpp"
 #include "iksph/stabilisation/concept.hpp"
 #include "iksph/stress/concept.hpp"
@@ -17,7 +20,8 @@ namespace iksph {
 
 /// A configuration is a struct of named aliases (see presets/elastic_solid.hpp):
 ///   scalar_type, dimension, kernel, eos, stress_model, viscosity,
-///   artificial_stress, correction, hourglass, neighbour_search, integrator, boundary.
+///   artificial_stress, correction, hourglass, fracture, pair_rule, fluid_loading,
+///   neighbour_search, integrator, boundary.
 /// Derive from a preset and override one slot:
 ///   struct mine : presets::elastic_solid<2> { using kernel = wendland_c2<2>; };
 /// `check_config<C>()` states each requirement with a message naming the

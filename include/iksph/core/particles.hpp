@@ -48,6 +48,7 @@ struct particle_set {
   std::vector<Scalar> tau_zz;       ///< out-of-plane deviatoric stress (2D only), Pa
   std::vector<Scalar> e;            ///< specific internal energy, J/kg
   std::vector<std::uint8_t> fixed;  ///< fix_bits: velocity components held at 0
+  std::vector<std::uint8_t> state;  ///< particle_state (iksph/fracture/state.hpp): 0 intact
   std::vector<vector_type> x0;      ///< reference (initial) position, m
   std::size_t n_real = 0;           ///< number of integrated particles
 
@@ -69,6 +70,7 @@ struct particle_set {
     if constexpr (Dim == 2) tau_zz.push_back(Scalar(0));
     e.push_back(Scalar(0));
     fixed.push_back(fix_none);
+    state.push_back(0);
     if (!boundary) ++n_real;
   }
 
@@ -98,6 +100,7 @@ struct particle_set {
     check(tau.size(), "tau");
     check(e.size(), "e");
     check(fixed.size(), "fixed");
+    check(state.size(), "state");
     check(x0.size(), "x0");
     if constexpr (Dim == 2) check(tau_zz.size(), "tau_zz");
     if (n_real == 0) throw std::invalid_argument("particle_set: no real particles (n_real = 0)");
@@ -108,6 +111,14 @@ struct particle_set {
                                     std::to_string(i) + ")");
       if (!(rho[i] > 0))
         throw std::invalid_argument("particle_set: 'rho' must be > 0 (particle " +
+                                    std::to_string(i) + ")");
+      if (state[i] > 2)
+        throw std::invalid_argument(
+            "particle_set: 'state' must be 0 (intact), 1 (damaged) or 2 "
+            "(water) (particle " +
+            std::to_string(i) + ")");
+      if (i >= n_real && state[i] != 0)
+        throw std::invalid_argument("particle_set: boundary particles must be intact (particle " +
                                     std::to_string(i) + ")");
       if (!x[i].allFinite())
         throw std::invalid_argument("particle_set: 'x' is not finite (particle " +

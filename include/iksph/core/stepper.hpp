@@ -15,6 +15,8 @@
 #include "iksph/core/particles.hpp"
 #include "iksph/core/types.hpp"
 #include "iksph/detail/openmp.hpp"
+#include "iksph/fracture/state.hpp"
+#include "iksph/fracture/tracker.hpp"
 #include "iksph/search/neighbour_list.hpp"
 
 namespace iksph {
@@ -27,6 +29,9 @@ struct stepper_options {
   Scalar skin_factor = Scalar(0.3);
   /// Fixed time step in s; 0 selects the CFL step of the integrator.
   Scalar fixed_dt = 0;
+  /// Radius of the water particle discrimination (paper Sect. 4.2: twice the
+  /// particle spacing), as a multiple of the spacing dx = (m/rho0)^(1/Dim).
+  Scalar discrimination_factor = 2;
   /// Body force per unit mass (gravity), m/s^2.
   vector_t<Scalar, Dim> body_force = vector_t<Scalar, Dim>::Zero();
 };
@@ -70,6 +75,10 @@ class stepper {
   using artificial_stress_type = typename Config::artificial_stress;
   using correction_type = typename Config::correction;
   using hourglass_type = typename Config::hourglass;
+  using fracture_type = typename Config::fracture;
+  using pair_rule_type = typename Config::pair_rule;
+  using fluid_loading_type = typename Config::fluid_loading;
+  using event_type = fracture_event<scalar_type, dimension>;
   using search_type = typename Config::neighbour_search;
   using integrator_type = typename Config::integrator;
   using boundary_type = typename Config::boundary;
@@ -80,6 +89,12 @@ class stepper {
   static constexpr bool has_artificial_stress = artificial_stress_type::enabled;
   static constexpr bool has_correction = correction_type::enabled;
   static constexpr bool has_hourglass = hourglass_type::enabled;
+  static constexpr bool has_fracture = fracture_type::enabled;
+  static constexpr bool has_fluid = fluid_loading_type::enabled;
+  /// Particle states (intact, damaged, water) are read only when fracture or
+  /// water loading is on; otherwise every particle is treated as intact.
+  static constexpr bool has_states = has_fracture || has_fluid;
+  static constexpr bool has_shielding = has_states && pair_rule_type::shields;
   static constexpr bool has_boundary = boundary_type::enabled;
 
   /// The policy objects, by slot name. Empty ("off") policies take no space.
@@ -92,6 +107,9 @@ class stepper {
     [[no_unique_address]] artificial_stress_type artificial_stress = artificial_stress_type{};
     [[no_unique_address]] correction_type correction = correction_type{};
     [[no_unique_address]] hourglass_type hourglass = hourglass_type{};
+    [[no_unique_address]] fracture_type fracture = fracture_type{};
+    [[no_unique_address]] pair_rule_type pair_rule = pair_rule_type{};
+    [[no_unique_address]] fluid_loading_type fluid_loading = fluid_loading_type{};
     [[no_unique_address]] boundary_type boundary = boundary_type{};
     [[no_unique_address]] search_type search = search_type{};
   };
@@ -136,8 +154,28 @@ class stepper {
             "stepper: 'artificial_stress.spacing(h)' must lie inside the kernel support");
       inv_w_dx_ = 1 / w_dx;
     }
+    if (!(opt_.discrimination_factor > 0) || !std::isfinite(opt_.discrimination_factor))
+      throw std::invalid_argument("stepper: 'discrimination_factor' must be finite and > 0");
+    spacing_ = std::pow(ps_.mass[0] / pol_.eos.reference_density(), scalar_type(1) / dimension);
+    if constexpr (requires { pol_.fluid_loading.schedule.validate(); })
+      pol_.fluid_loading.schedule.validate();
+    if constexpr (has_fluid) {
+      if constexpr (requires { pol_.fluid_loading.mark_balance_end(step_, t_); })
+        pol_.fluid_loading.mark_balance_end(0, t_);
+      p_l_ = pol_.fluid_loading.pressure(0, t_);
+    }
+    if (opt_.discrimination_factor * spacing_ > pol_.kernel.support() + opt_.skin_factor * h_)
+      throw std::invalid_argument(
+          "stepper: 'discrimination_factor' times the spacing must not exceed the neighbour-list "
+          "radius (kernel support + skin)");
     apply_boundary();
     rebuild_neighbours();
+    if constexpr (has_states) {
+      for (std::size_t i = 0; i < nr; ++i)
+        if (!tracker_type::intact(ps_, i)) tracker_type::clear_failed(ps_, i);
+      tracker_.flood(ps_, nl_, opt_.discrimination_factor * spacing_, {}, 0, t_, p_l_, true);
+      if constexpr (has_shielding) refresh_shielding();
+    }
     if constexpr (has_correction) velocity_gradient_pass();
     refresh_derived(0, n);
     compute_forces();
@@ -198,8 +236,16 @@ class stepper {
     IKSPH_OMP_PARALLEL_FOR
     for (std::ptrdiff_t i = 0; i < n; ++i) ps_.x[i] += dt * ps_.v[i];
     t_ += dt;
+    if constexpr (has_fluid) {
+      if constexpr (requires { pol_.fluid_loading.mark_balance_end(step_, t_); })
+        pol_.fluid_loading.mark_balance_end(step_ + 1, t_);
+      p_l_ = pol_.fluid_loading.pressure(step_ + 1, t_);
+    }
     apply_boundary();
-    if (max_displacement2() > skin_half2_) rebuild_neighbours();
+    if (max_displacement2() > skin_half2_) {
+      rebuild_neighbours();
+      if constexpr (has_shielding) refresh_shielding();
+    }
   }
 
   /// Velocity-gradient pass, then density, stress and energy advanced by dt.
@@ -207,7 +253,17 @@ class stepper {
     velocity_gradient_pass();
     const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps_.n_real);
     IKSPH_OMP_PARALLEL_FOR
-    for (std::ptrdiff_t i = 0; i < nr; ++i) advance_particle(static_cast<std::size_t>(i), dt);
+    for (std::ptrdiff_t i = 0; i < nr; ++i) {
+      if constexpr (has_states)
+        if (!tracker_type::intact(ps_, static_cast<std::size_t>(i))) continue;
+      advance_particle(static_cast<std::size_t>(i), dt);
+    }
+    if constexpr (has_fracture) {
+      const bool changed = tracker_.check_failures(
+          ps_, nl_, pol_.fracture, opt_.discrimination_factor * spacing_, step_ + 1, t_, p_l_);
+      if constexpr (has_shielding)
+        if (changed) refresh_shielding();
+    }
     refresh_derived(0, ps_.size());
   }
 
@@ -232,6 +288,12 @@ class stepper {
   [[nodiscard]] const neighbour_list& neighbours() const noexcept { return nl_; }
   [[nodiscard]] std::span<const vector_type> accelerations() const noexcept { return a_; }
   [[nodiscard]] std::span<const tensor_type> velocity_gradients() const noexcept { return l_; }
+  /// Failure and wetting events in the order they happened (empty without fracture).
+  [[nodiscard]] const std::vector<event_type>& events() const noexcept { return tracker_.events(); }
+  /// Water pressure p_l of the current step, Pa (0 without fluid loading).
+  [[nodiscard]] scalar_type water_pressure() const noexcept { return p_l_; }
+  /// Particle spacing dx = (m/rho0)^(1/Dim) of particle 0, m.
+  [[nodiscard]] scalar_type spacing() const noexcept { return spacing_; }
   /// P-wave speed sqrt((K + 4G/3)/rho0) used by the time step and the viscosity, m/s.
   [[nodiscard]] scalar_type wave_speed() const noexcept { return c_; }
 
@@ -270,6 +332,10 @@ class stepper {
   }
 
  private:
+  void refresh_shielding() {
+    tracker_.compute_shielding(ps_, nl_, pol_.pair_rule.shield_radius(h_));
+  }
+
   void apply_boundary() {
     if constexpr (has_boundary) pol_.boundary.apply(ps_, l_, t_, step_);
   }
@@ -316,9 +382,24 @@ class stepper {
     IKSPH_OMP_PARALLEL_FOR
     for (std::ptrdiff_t k = 0; k < nr; ++k) {
       const std::size_t i = static_cast<std::size_t>(k);
+      if constexpr (has_states) {
+        if (!tracker_type::intact(ps_, i)) {
+          l_[i].setZero();
+          continue;
+        }
+      }
       const vector_type xi = ps_.x[i], vi = ps_.v[i];
       tensor_type a = tensor_type::Zero(), m = tensor_type::Zero();
-      for (const index_type j : nl_(static_cast<index_type>(i))) {
+      const auto row = nl_(static_cast<index_type>(i));
+      for (std::size_t q = 0; q < row.size(); ++q) {
+        const index_type j = row[q];
+        if constexpr (has_states) {
+          if (j < ps_.n_real && !tracker_type::intact(ps_, j) &&
+              !pair_rule_type::failed_in_velocity_gradient)
+            continue;
+          if constexpr (has_shielding)
+            if (!tracker_.pair_weights()[nl_.offsets[i] + q]) continue;
+        }
         const vector_type dx = xi - ps_.x[j];
         const scalar_type r2 = dx.squaredNorm();
         if (r2 >= support2_) continue;
@@ -356,16 +437,37 @@ class stepper {
   }
 
   [[nodiscard]] vector_type acceleration_of(std::size_t i) {
+    if constexpr (has_states)
+      if (!tracker_type::intact(ps_, i)) return vector_type::Zero();  // xi_i = 0: frozen
     const vector_type xi = ps_.x[i];
     const tensor_type si = s_rho2_[i];
     vector_type acc = vector_type::Zero();
     scalar_type heat = 0;
-    for (const index_type j : nl_(static_cast<index_type>(i))) {
+    const auto row = nl_(static_cast<index_type>(i));
+    for (std::size_t q = 0; q < row.size(); ++q) {
+      const index_type j = row[q];
       const vector_type dx = xi - ps_.x[j];
       const scalar_type r2 = dx.squaredNorm();
       if (r2 >= support2_) continue;
       const scalar_type r = std::sqrt(r2);
       const vector_type gw = pol_.kernel.gradient_over_r(r) * dx;
+      if constexpr (has_states) {
+        if (j < ps_.n_real && !tracker_type::intact(ps_, j)) {
+          // A failed neighbour is a stress ghost: zero stress if dry, the
+          // pair stress -p_l n n^T (n from water j to solid i) if water.
+          vector_type f = si * gw;
+          if constexpr (has_fluid) {
+            if (ps_.state[j] == static_cast<std::uint8_t>(particle_state::water)) {
+              const scalar_type rj = ps_.rho[j];
+              f -= (p_l_ / (rj * rj * r2)) * dx.dot(gw) * dx;
+            }
+          }
+          acc.noalias() += ps_.mass[j] * f;
+          continue;
+        }
+        if constexpr (has_shielding)
+          if (!tracker_.pair_weights()[nl_.offsets[i] + q]) continue;
+      }
       tensor_type t = si + s_rho2_[j];
       if constexpr (has_artificial_stress)
         t += pol_.artificial_stress.pair_factor(pol_.kernel.value(r) * inv_w_dx_) * (r_[i] + r_[j]);
@@ -390,6 +492,8 @@ class stepper {
     return acc + opt_.body_force;
   }
 
+  using tracker_type = detail::fracture_tracker<scalar_type, dimension>;
+
   particles_type ps_;
   policies pol_;
   options_type opt_;
@@ -404,6 +508,8 @@ class stepper {
   std::vector<tensor_type>
       f_;  // deformation gradient of real particles (only with hourglass control)
   std::vector<vector_type> x_build_;  // positions at the last neighbour build
+  tracker_type tracker_;              // fracture events and shielding (empty when unused)
+  scalar_type p_l_ = 0, spacing_ = 0;
   scalar_type t_ = 0, c_ = 0, h_ = 0, hg_k_ = 0, support2_ = 0, skin_half2_ = 0, inv_w_dx_ = 0;
   std::size_t step_ = 0, rebuilds_ = 0;
 };

@@ -1,0 +1,151 @@
+// Fracture bookkeeping of a stepper: failure checks, water discrimination, shielding weights, event
+// log.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "iksph/core/particles.hpp"
+#include "iksph/detail/openmp.hpp"
+#include "iksph/fracture/principal.hpp"
+#include "iksph/fracture/state.hpp"
+#include "iksph/search/neighbour_list.hpp"
+
+namespace iksph::detail {
+
+template <class Scalar, int Dim>
+class fracture_tracker {
+ public:
+  using particles_type = particle_set<Dim, Scalar>;
+  using event_type = fracture_event<Scalar, Dim>;
+
+  [[nodiscard]] const std::vector<event_type>& events() const noexcept { return events_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& pair_weights() const noexcept { return w_; }
+
+  static bool intact(const particles_type& ps, std::size_t i) {
+    return ps.state[i] == static_cast<std::uint8_t>(particle_state::intact);
+  }
+
+  /// Sets failed particles stress free and at rest (they are frozen: xi = 0).
+  static void clear_failed(particles_type& ps, std::size_t i) {
+    ps.p[i] = 0;
+    ps.tau[i].setZero();
+    if constexpr (Dim == 2) ps.tau_zz[i] = 0;
+    ps.v[i].setZero();
+  }
+
+  /// Applies `criterion` to every intact real particle (flags in parallel,
+  /// events in index order so the log is deterministic), then floods water
+  /// along damage. Returns true when any state changed.
+  template <class Criterion>
+  bool check_failures(particles_type& ps, const neighbour_list& nl, const Criterion& criterion,
+                      Scalar flood_radius, std::size_t step, Scalar time, Scalar pressure) {
+    const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps.n_real);
+    mode_.assign(ps.n_real, static_cast<std::uint8_t>(failure_mode::none));
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t k = 0; k < nr; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      if (!intact(ps, i)) continue;
+      Scalar zz = 0;
+      if constexpr (Dim == 2) zz = ps.tau_zz[i] - ps.p[i];
+      const auto s = principal_stresses<Scalar, Dim>(ps.stress(i), zz);
+      mode_[i] = static_cast<std::uint8_t>(criterion.evaluate(s[0], s[1], s[2]));
+    }
+    fresh_.clear();
+    for (std::size_t i = 0; i < ps.n_real; ++i) {
+      if (mode_[i] == static_cast<std::uint8_t>(failure_mode::none)) continue;
+      ps.state[i] = static_cast<std::uint8_t>(particle_state::damaged);
+      clear_failed(ps, i);
+      const auto kind = mode_[i] == static_cast<std::uint8_t>(failure_mode::tensile)
+                            ? event_kind::tensile_failure
+                            : event_kind::shear_failure;
+      events_.push_back({step, time, pressure, static_cast<index_type>(i), ps.x[i], kind});
+      fresh_.push_back(static_cast<index_type>(i));
+    }
+    const bool flooded = flood(ps, nl, flood_radius, fresh_, step, time, pressure);
+    return !fresh_.empty() || flooded;
+  }
+
+  /// Water particle discrimination (paper Sect. 4.2): a damaged particle
+  /// within `radius` of a water particle becomes water, repeated until
+  /// nothing changes. `seeds` are damaged particles to start from (all
+  /// damaged particles when empty and `all` is true). Returns true if any
+  /// particle became water.
+  bool flood(particles_type& ps, const neighbour_list& nl, Scalar radius,
+             const std::vector<index_type>& seeds, std::size_t step, Scalar time, Scalar pressure,
+             bool all = false) {
+    const auto water = static_cast<std::uint8_t>(particle_state::water);
+    const auto damaged = static_cast<std::uint8_t>(particle_state::damaged);
+    const Scalar r2 = radius * radius;
+    queue_.clear();
+    auto touches_water = [&](index_type i) {
+      for (const index_type j : nl(i))
+        if (j < ps.n_real && ps.state[j] == water && (ps.x[j] - ps.x[i]).squaredNorm() < r2)
+          return true;
+      return false;
+    };
+    auto wet = [&](index_type i) {
+      ps.state[i] = water;
+      clear_failed(ps, i);
+      events_.push_back({step, time, pressure, i, ps.x[i], event_kind::wetted});
+      queue_.push_back(i);
+    };
+    if (all) {
+      for (std::size_t i = 0; i < ps.n_real; ++i)
+        if (ps.state[i] == damaged && touches_water(static_cast<index_type>(i)))
+          wet(static_cast<index_type>(i));
+    } else {
+      for (const index_type i : seeds)
+        if (ps.state[i] == damaged && touches_water(i)) wet(i);
+    }
+    for (std::size_t q = 0; q < queue_.size(); ++q) {
+      const index_type w = queue_[q];
+      for (const index_type j : nl(w))
+        if (j < ps.n_real && ps.state[j] == damaged && (ps.x[j] - ps.x[w]).squaredNorm() < r2)
+          wet(j);
+    }
+    return !queue_.empty();
+  }
+
+  /// Per-pair weights of three-point shielding: 0 where a failed particle
+  /// lies within `radius` of the segment between two intact particles and
+  /// projects strictly inside it, else 1. Aligned with nl.indices.
+  void compute_shielding(const particles_type& ps, const neighbour_list& nl, Scalar radius) {
+    w_.assign(nl.indices.size(), 1);
+    const Scalar r2 = radius * radius;
+    const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps.n_real);
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t k = 0; k < nr; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      if (!intact(ps, i)) continue;
+      const auto row = nl(static_cast<index_type>(i));
+      bool any_failed = false;
+      for (const index_type m : row) any_failed = any_failed || (m < ps.n_real && !intact(ps, m));
+      if (!any_failed) continue;
+      for (std::size_t a = 0; a < row.size(); ++a) {
+        const index_type j = row[a];
+        if (j < ps.n_real && !intact(ps, j)) continue;
+        const auto dij = ps.x[j] - ps.x[i];
+        const Scalar len2 = dij.squaredNorm();
+        for (const index_type m : row) {
+          if (m >= ps.n_real || intact(ps, m)) continue;
+          const auto dim = ps.x[m] - ps.x[i];
+          const Scalar t = dim.dot(dij);
+          if (t <= 0 || t >= len2) continue;
+          if ((dim - (t / len2) * dij).squaredNorm() < r2) {
+            w_[nl.offsets[i] + a] = 0;
+            break;
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  std::vector<event_type> events_;
+  std::vector<std::uint8_t> mode_, w_;
+  std::vector<index_type> fresh_, queue_;
+};
+
+}  // namespace iksph::detail

@@ -1,0 +1,140 @@
+// Particle Domain Searching (paper Sect. 4.1): wells and fractures marked through search points.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "iksph/core/particles.hpp"
+#include "iksph/core/types.hpp"
+#include "iksph/fracture/state.hpp"
+
+namespace iksph::scene {
+
+/// A straight fracture between two end points, m (2D).
+template <class Scalar = double>
+struct segment {
+  vector_t<Scalar, 2> a, b;
+};
+
+/// An injection well: a circle, m (2D).
+template <class Scalar = double>
+struct well {
+  vector_t<Scalar, 2> centre;
+  Scalar radius;
+};
+
+/// The wells and fractures of a scene. Wells and hydraulic fractures become
+/// water particles, natural fractures damaged (dry) particles.
+template <class Scalar = double>
+struct fracture_network {
+  std::vector<well<Scalar>> wells;
+  std::vector<segment<Scalar>> hydraulic;
+  std::vector<segment<Scalar>> natural;
+};
+
+/// What set-up marked a particle (for the characteristic loads).
+enum class mark_kind : std::uint8_t { none = 0, well = 1, hydraulic = 2, natural = 3 };
+
+/// Per-particle marks of the domain search: kind and index of the primitive.
+struct domain_marks {
+  std::vector<mark_kind> kind;
+  std::vector<std::int32_t> index;  ///< index into wells / hydraulic / natural, -1 if none
+};
+
+/// Search points every `spacing` (< dx) along a segment, end points included.
+template <class Scalar>
+std::vector<vector_t<Scalar, 2>> search_points(const segment<Scalar>& s, Scalar spacing) {
+  const Scalar len = (s.b - s.a).norm();
+  const std::size_t n = static_cast<std::size_t>(std::ceil(len / spacing));
+  std::vector<vector_t<Scalar, 2>> pts;
+  for (std::size_t k = 0; k <= n; ++k)
+    pts.push_back(s.a + (s.b - s.a) * (n ? Scalar(k) / Scalar(n) : Scalar(0)));
+  return pts;
+}
+
+/// Search points every `spacing` around a circle.
+template <class Scalar>
+std::vector<vector_t<Scalar, 2>> search_points(const well<Scalar>& w, Scalar spacing) {
+  const Scalar two_pi = Scalar(6.283185307179586);
+  const std::size_t n =
+      std::max<std::size_t>(8, static_cast<std::size_t>(std::ceil(two_pi * w.radius / spacing)));
+  std::vector<vector_t<Scalar, 2>> pts;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Scalar t = two_pi * Scalar(k) / Scalar(n);
+    pts.push_back(w.centre + w.radius * vector_t<Scalar, 2>(std::cos(t), std::sin(t)));
+  }
+  return pts;
+}
+
+/// Particle Domain Searching Method (paper Sect. 4.1): search points are put
+/// along every primitive with spacing `point_spacing` (must be below the
+/// particle spacing); every real particle within `search_radius` of a search
+/// point is marked. Wells are also filled (particles inside the circle are
+/// water too: the well holds the fluid). Wells and hydraulic fractures set
+/// the particle state to water, natural fractures to damaged (a particle
+/// claimed by both stays water). Throws std::invalid_argument naming the
+/// field when a primitive leaves the particles' bounding box or a radius or
+/// spacing is not positive.
+template <class Scalar>
+domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Scalar>& net,
+                         Scalar search_radius, Scalar point_spacing) {
+  if (!(search_radius > 0) || !std::isfinite(search_radius))
+    throw std::invalid_argument("mark_domain: 'search_radius' must be finite and > 0 m");
+  if (!(point_spacing > 0) || !std::isfinite(point_spacing))
+    throw std::invalid_argument("mark_domain: 'point_spacing' must be finite and > 0 m");
+  vector_t<Scalar, 2> lo = ps.x[0], hi = ps.x[0];
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    lo = lo.cwiseMin(ps.x[i]);
+    hi = hi.cwiseMax(ps.x[i]);
+  }
+  auto inside = [&](const vector_t<Scalar, 2>& p) {
+    return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+  };
+  domain_marks marks{std::vector<mark_kind>(ps.n_real, mark_kind::none),
+                     std::vector<std::int32_t>(ps.n_real, -1)};
+  const Scalar r2 = search_radius * search_radius;
+  auto mark = [&](const std::vector<vector_t<Scalar, 2>>& pts, mark_kind kind, std::int32_t idx,
+                  const char* field) {
+    for (const auto& p : pts)
+      if (!inside(p))
+        throw std::invalid_argument(std::string("mark_domain: a point of '") + field +
+                                    "' lies outside the particles' domain");
+    for (std::size_t i = 0; i < ps.n_real; ++i) {
+      bool hit = false;
+      for (const auto& p : pts) hit = hit || (ps.x[i] - p).squaredNorm() <= r2;
+      if (!hit) continue;
+      if (marks.kind[i] != mark_kind::none && kind == mark_kind::natural) continue;
+      marks.kind[i] = kind;
+      marks.index[i] = idx;
+    }
+  };
+  for (std::size_t k = 0; k < net.natural.size(); ++k)
+    mark(search_points(net.natural[k], point_spacing), mark_kind::natural, std::int32_t(k),
+         "natural");
+  for (std::size_t k = 0; k < net.hydraulic.size(); ++k)
+    mark(search_points(net.hydraulic[k], point_spacing), mark_kind::hydraulic, std::int32_t(k),
+         "hydraulic");
+  for (std::size_t k = 0; k < net.wells.size(); ++k) {
+    const auto& w = net.wells[k];
+    if (!(w.radius > 0)) throw std::invalid_argument("mark_domain: well 'radius' must be > 0 m");
+    mark(search_points(w, point_spacing), mark_kind::well, std::int32_t(k), "wells");
+    for (std::size_t i = 0; i < ps.n_real; ++i)
+      if ((ps.x[i] - w.centre).squaredNorm() <= w.radius * w.radius) {
+        marks.kind[i] = mark_kind::well;
+        marks.index[i] = std::int32_t(k);
+      }
+  }
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    if (marks.kind[i] == mark_kind::none) continue;
+    ps.state[i] = static_cast<std::uint8_t>(
+        marks.kind[i] == mark_kind::natural ? particle_state::damaged : particle_state::water);
+  }
+  return marks;
+}
+
+}  // namespace iksph::scene
