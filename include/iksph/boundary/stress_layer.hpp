@@ -24,6 +24,12 @@ namespace iksph {
 /// (the in-situ stress balance of the paper), then held.
 ///
 /// Build one with `iksph::scene::add_stress_layer` (iksph/scene/block.hpp).
+///
+/// Known limitation (docs/status.md): the layer is not energy conserving. An
+/// undamped block with a stress layer grows a spurious mode from round-off
+/// (measured amplitude growth about 5e3 1/s for the paper's rock at
+/// dx = 6 mm); quasi-static runs must use damping (kick_drift_kick's gamma)
+/// or artificial viscosity, as every validation case does.
 template <int Dim, class Scalar = double>
   requires SpatialDimension<Dim>
 struct stress_layer {
