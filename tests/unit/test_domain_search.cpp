@@ -17,6 +17,8 @@
 #include "iksph/scene/block.hpp"
 #include "iksph/scene/fracture_network.hpp"
 
+#include "support/throws.hpp"
+
 namespace {
 
 using vec2 = iksph::vector_t<double, 2>;
@@ -24,18 +26,7 @@ using iksph::scene::mark_kind;
 
 constexpr double deg = std::numbers::pi / 180;
 
-/// Expects `f()` to throw std::invalid_argument whose message contains `field`.
-template <class F>
-void require_throws_naming(F&& f, const std::string& field) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    INFO("message: " << e.what());
-    CHECK(std::string(e.what()).find(field) != std::string::npos);
-    return;
-  }
-  FAIL_CHECK("no std::invalid_argument thrown (expected one naming '" << field << "')");
-}
+using iksph::testing::require_throws_naming;
 
 /// Exact distance from p to the segment ab, m.
 double segment_distance(const vec2& p, const iksph::scene::segment<double>& s) {

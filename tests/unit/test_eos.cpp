@@ -13,6 +13,8 @@
 #include "iksph/eos/linear.hpp"
 #include "iksph/eos/mie_grueneisen.hpp"
 
+#include "support/throws.hpp"
+
 namespace {
 
 /// Rock-like constants (the paper's rock: K = 7.870 GPa, rho0 = 2600 kg/m^3) and a soft one.
@@ -22,18 +24,7 @@ constexpr double k_soft = 2.0e6 / (3 * (1 - 2 * 0.3975)), rho_soft = 1000.0;
 /// Relative error |a - b| / |b|.
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
-/// Expects `f()` to throw std::invalid_argument whose message contains `field`.
-template <class F>
-void require_throws_naming(F&& f, const std::string& field) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    INFO("message: " << e.what());
-    CHECK(std::string(e.what()).find(field) != std::string::npos);
-    return;
-  }
-  FAIL("no std::invalid_argument thrown (expected one naming '" << field << "')");
-}
+using iksph::testing::require_throws_naming;
 
 }  // namespace
 

@@ -34,6 +34,8 @@
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/block.hpp"
 
+#include "support/throws.hpp"
+
 namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
@@ -45,18 +47,7 @@ using tens2 = iksph::tensor_t<double, 2>;
 using tens3 = iksph::tensor_t<double, 3>;
 using iksph::failure_mode;
 
-/// Expects `f()` to throw std::invalid_argument whose message contains `field`.
-template <class F>
-void require_throws_naming(F&& f, const std::string& field) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    INFO("message: " << e.what());
-    CHECK(std::string(e.what()).find(field) != std::string::npos);
-    return;
-  }
-  FAIL_CHECK("no std::invalid_argument thrown (expected one naming '" << field << "')");
-}
+using iksph::testing::require_throws_naming;
 
 // The paper's rock (Sect. 6.2; density from METHOD.md).
 constexpr double rock_E = 17e9, rock_nu = 0.14, rock_rho = 2600;

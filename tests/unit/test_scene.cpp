@@ -17,6 +17,8 @@
 #include "iksph/eos/mie_grueneisen.hpp"
 #include "iksph/scene/block.hpp"
 
+#include "support/throws.hpp"
+
 namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
@@ -26,18 +28,7 @@ using vec = iksph::vector_t<double, D>;
 template <int D>
 using tens = iksph::tensor_t<double, D>;
 
-/// Expects `f()` to throw std::invalid_argument whose message contains `field`.
-template <class F>
-void require_throws_naming(F&& f, const std::string& field) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    INFO("message: " << e.what());
-    CHECK(std::string(e.what()).find(field) != std::string::npos);
-    return;
-  }
-  FAIL_CHECK("no std::invalid_argument thrown (expected one naming '" << field << "')");
-}
+using iksph::testing::require_throws_naming;
 
 /// Index of the real particle nearest to x (brute force; first one on ties).
 template <int D>

@@ -25,6 +25,8 @@
 #include "iksph/viscosity/monaghan.hpp"
 #include "iksph/viscosity/no_viscosity.hpp"
 
+#include "support/throws.hpp"
+
 namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
@@ -32,18 +34,7 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 template <int D>
 using tens = iksph::tensor_t<double, D>;
 
-/// Expects `f()` to throw std::invalid_argument whose message contains `field`.
-template <class F>
-void require_throws_naming(F&& f, const std::string& field) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    INFO("message: " << e.what());
-    CHECK(std::string(e.what()).find(field) != std::string::npos);
-    return;
-  }
-  FAIL_CHECK("no std::invalid_argument thrown (expected one naming '" << field << "')");
-}
+using iksph::testing::require_throws_naming;
 
 }  // namespace
 
