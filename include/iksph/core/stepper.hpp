@@ -13,6 +13,7 @@
 
 #include "iksph/core/config.hpp"
 #include "iksph/core/particles.hpp"
+#include "iksph/core/stepper_options.hpp"
 #include "iksph/core/types.hpp"
 #include "iksph/detail/openmp.hpp"
 #include "iksph/fracture/state.hpp"
@@ -20,21 +21,6 @@
 #include "iksph/search/neighbour_list.hpp"
 
 namespace iksph {
-
-/// Run-time options of a stepper that belong to no single policy.
-template <class Scalar, int Dim>
-struct stepper_options {
-  /// Verlet skin added to the kernel support, as a multiple of h (>= 0).
-  /// Lists are rebuilt when a particle moved more than half the skin.
-  Scalar skin_factor = Scalar(0.3);
-  /// Fixed time step in s; 0 selects the CFL step of the integrator.
-  Scalar fixed_dt = 0;
-  /// Radius of the water particle discrimination (paper Sect. 4.2: twice the
-  /// particle spacing), as a multiple of the spacing dx = (m/rho0)^(1/Dim).
-  Scalar discrimination_factor = 2;
-  /// Body force per unit mass (gravity), m/s^2.
-  vector_t<Scalar, Dim> body_force = vector_t<Scalar, Dim>::Zero();
-};
 
 /// One SPH solid advanced in time with the policies of `Config`.
 ///
@@ -44,14 +30,11 @@ struct stepper_options {
 /// - continuity   drho_i/dt = -rho_i tr L_i;
 /// - momentum     dv_i/dt = sum_j m_j (sigma_i B_i/rho_i^2 + sigma_j B_j/rho_j^2
 ///                         - Pi_ij I + f_ij^n (R_i + R_j)) grad_i W_ij + g;
-///   with the same B as the velocity gradient (B = I for boundary particles):
-///   the force is then the exact gradient of the discrete elastic energy
-///   (variationally consistent, Bonet & Lok 1999), so energy is conserved and
-///   linear momentum stays exact (the pair force is antisymmetric);
+///   with the B of the velocity gradient (I for boundary particles): to first order in
+///   strain the gradient of the discrete elastic energy (Bonet & Lok 1999), antisymmetric;
 /// - energy       de_i/dt = sigma_i : D_i / rho_i + viscous heating (only
 ///                when the EOS reads energy);
-/// - deviatoric stress by the stress model, pressure by the EOS;
-/// - motion       dx_i/dt = v_i.
+/// - deviatoric stress by the stress model, pressure by the EOS, motion dx_i/dt = v_i.
 /// The continuity and energy forms differ from the paper's pair sums only by
 /// rho_i/rho_j = 1 + O(strain); docs/theory.md maps each equation to code.
 ///

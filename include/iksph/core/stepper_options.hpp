@@ -1,0 +1,23 @@
+// Run-time options of the stepper that belong to no single policy.
+#pragma once
+
+#include "iksph/core/types.hpp"
+
+namespace iksph {
+
+/// Run-time options of a stepper that belong to no single policy.
+template <class Scalar, int Dim>
+struct stepper_options {
+  /// Verlet skin added to the kernel support, as a multiple of h (>= 0).
+  /// Lists are rebuilt when a particle moved more than half the skin.
+  Scalar skin_factor = Scalar(0.3);
+  /// Fixed time step in s; 0 selects the CFL step of the integrator.
+  Scalar fixed_dt = 0;
+  /// Radius of the water particle discrimination (paper Sect. 4.2: twice the
+  /// particle spacing), as a multiple of the spacing dx = (m/rho0)^(1/Dim).
+  Scalar discrimination_factor = 2;
+  /// Body force per unit mass (gravity), m/s^2.
+  vector_t<Scalar, Dim> body_force = vector_t<Scalar, Dim>::Zero();
+};
+
+}  // namespace iksph
