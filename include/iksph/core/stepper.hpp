@@ -216,8 +216,12 @@ class stepper {
   /// particle moved more than half the skin, the neighbour lists.
   void drift(scalar_type dt) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(ps_.size());
-    IKSPH_OMP_PARALLEL_FOR
-    for (std::ptrdiff_t i = 0; i < n; ++i) ps_.x[i] += dt * ps_.v[i];
+    scalar_type moved2 = 0;  // largest squared displacement since the last list build
+    IKSPH_OMP(parallel for schedule(static) reduction(max : moved2))
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      ps_.x[i] += dt * ps_.v[i];
+      moved2 = std::max(moved2, (ps_.x[i] - x_build_[i]).squaredNorm());
+    }
     t_ += dt;
     if constexpr (has_fluid) {
       if constexpr (requires { pol_.fluid_loading.mark_balance_end(step_, t_); })
@@ -225,7 +229,7 @@ class stepper {
       p_l_ = pol_.fluid_loading.pressure(step_ + 1, t_);
     }
     apply_boundary();
-    if (max_displacement2() > skin_half2_) {
+    if (moved2 > skin_half2_) {
       rebuild_neighbours();
       if constexpr (has_shielding) refresh_shielding();
     }
@@ -330,13 +334,6 @@ class stepper {
     x_build_ = ps_.x;
     skin_half2_ = skin * skin / 4;
     ++rebuilds_;
-  }
-
-  [[nodiscard]] scalar_type max_displacement2() const {
-    scalar_type m = 0;
-    for (std::size_t i = 0; i < ps_.size(); ++i)
-      m = std::max(m, (ps_.x[i] - x_build_[i]).squaredNorm());
-    return m;
   }
 
   /// Volumes, sigma/rho^2 and artificial-stress tensors of particles [b, e).
