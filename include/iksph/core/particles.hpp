@@ -1,6 +1,7 @@
 // The particle state: structure-of-arrays fields of an SPH solid.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -57,6 +58,13 @@ struct particle_set {
 
   /// Appends one particle at rest, stress free, at density `rho0`.
   /// Real particles must be added before boundary particles.
+  /// Reserves room for `n` particles in every field (no reallocation while adding them).
+  void reserve(std::size_t n) {
+    x.reserve(n), v.reserve(n), mass.reserve(n), rho.reserve(n), p.reserve(n), tau.reserve(n);
+    tau_zz.reserve(Dim == 2 ? n : 0), e.reserve(n), fixed.reserve(n), state.reserve(n);
+    x0.reserve(n);
+  }
+
   void add(const vector_type& pos, Scalar particle_mass, Scalar rho0, bool boundary = false) {
     if (!boundary && n_real != size())
       throw std::logic_error("particle_set::add: real particles must precede boundary particles");
@@ -84,7 +92,10 @@ struct particle_set {
     return tau_zz[i] - p[i];
   }
 
-  /// Throws std::invalid_argument naming the first inconsistent field.
+  /// Throws std::invalid_argument naming the first inconsistent field: every field must have
+  /// size() entries, 1 <= n_real <= size(), mass and rho finite and > 0, x, x0, v, p, tau, e
+  /// (and tau_zz) finite, fixed in [0, 7] (fix_bits), state in {0, 1, 2} and 0 (intact) for
+  /// boundary particles.
   void validate() const {
     const std::size_t n = size();
     auto check = [n](std::size_t got, const char* field) {
@@ -103,14 +114,17 @@ struct particle_set {
     check(state.size(), "state");
     check(x0.size(), "x0");
     if constexpr (Dim == 2) check(tau_zz.size(), "tau_zz");
-    if (n_real == 0) throw std::invalid_argument("particle_set: no real particles (n_real = 0)");
+    if (n_real == 0)
+      throw std::invalid_argument(
+          "particle_set: empty: no real particles (n_real = 0, at least 1 needed)");
     if (n_real > n) throw std::invalid_argument("particle_set: n_real exceeds the particle count");
     for (std::size_t i = 0; i < n; ++i) {
-      if (!(mass[i] > 0))
-        throw std::invalid_argument("particle_set: 'mass' must be > 0 (particle " +
-                                    std::to_string(i) + ")");
-      if (!(rho[i] > 0))
-        throw std::invalid_argument("particle_set: 'rho' must be > 0 (particle " +
+      if (!(mass[i] > 0) || !std::isfinite(mass[i]))
+        throw std::invalid_argument(
+            "particle_set: 'mass' must be finite and > 0 kg (kg/m in 2D) (particle " +
+            std::to_string(i) + ")");
+      if (!(rho[i] > 0) || !std::isfinite(rho[i]))
+        throw std::invalid_argument("particle_set: 'rho' must be finite and > 0 kg/m^3 (particle " +
                                     std::to_string(i) + ")");
       if (state[i] > 2)
         throw std::invalid_argument(
@@ -123,6 +137,21 @@ struct particle_set {
       if (!x[i].allFinite())
         throw std::invalid_argument("particle_set: 'x' is not finite (particle " +
                                     std::to_string(i) + ")");
+      auto finite = [i](bool ok, const char* field) {
+        if (!ok)
+          throw std::invalid_argument(std::string("particle_set: '") + field +
+                                      "' must be finite (particle " + std::to_string(i) + ")");
+      };
+      finite(x0[i].allFinite(), "x0");
+      finite(v[i].allFinite(), "v");
+      finite(std::isfinite(p[i]), "p");
+      finite(tau[i].allFinite(), "tau");
+      finite(std::isfinite(e[i]), "e");
+      if constexpr (Dim == 2) finite(std::isfinite(tau_zz[i]), "tau_zz");
+      if (fixed[i] > fix_all)
+        throw std::invalid_argument(
+            "particle_set: 'fixed' must be a combination of fix_bits in [0, 7] (particle " +
+            std::to_string(i) + ")");
     }
   }
 };

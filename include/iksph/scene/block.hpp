@@ -112,11 +112,14 @@ template <int Dim, class Scalar = double>
     for (const auto& h : holes) {
       if (!(h.radius > 0) || !std::isfinite(h.radius))
         throw std::invalid_argument("make_block: hole 'radius' must be finite and > 0 m");
+      if (!h.centre.allFinite())
+        throw std::invalid_argument("make_block: hole 'centre' must be finite");
       for (int d = 0; d < 2; ++d)
         if (h.centre[d] - h.radius <= domain.lo[d] || h.centre[d] + h.radius >= domain.hi[d])
           throw std::invalid_argument("make_block: a hole must lie strictly inside 'domain'");
     }
     b.site.assign(static_cast<std::size_t>(total), -1);
+    b.particles.reserve(static_cast<std::size_t>(total));  // no growth slack: memory per particle
     const Scalar mass = rho0 * std::pow(dx, Dim);
     std::array<std::int64_t, Dim> k{}, lo{};
     do {
@@ -135,7 +138,10 @@ template <int Dim, class Scalar = double>
 /// block (corners included where two chosen sides meet) and returns the
 /// stress_layer that holds them at `sigma_far` (Pa, tension positive),
 /// ramped over `ramp_steps`. Use layers >= support/dx (3 for h = 1.3 dx and a
-/// support of 2h). Call after all real particles are added.
+/// support of 2h). Call after all real particles are added, once. Throws
+/// std::invalid_argument for layers outside [1, 16], a non-finite or asymmetric sigma_far,
+/// a real particle outside `b.domain` (e.g. a lattice perturbed by more than dx/2) or a
+/// hole touching a loaded side.
 template <int Dim, class Scalar = double>
 stress_layer<Dim, Scalar> add_stress_layer(lattice_block<Dim, Scalar>& b, unsigned sides,
                                            int layers, const tensor_t<Scalar, Dim>& sigma_far,
@@ -144,6 +150,20 @@ stress_layer<Dim, Scalar> add_stress_layer(lattice_block<Dim, Scalar>& b, unsign
     throw std::invalid_argument("add_stress_layer: 'layers' must lie in [1, 16]");
   if (!sigma_far.allFinite() || (sigma_far - sigma_far.transpose()).norm() > 0)
     throw std::invalid_argument("add_stress_layer: 'sigma_far' must be finite and symmetric");
+  if (b.particles.n_real == 0)
+    throw std::invalid_argument("add_stress_layer: the block has no real particles");
+  for (std::size_t i = 0; i < b.particles.n_real; ++i)
+    for (int d = 0; d < Dim; ++d)
+      if (!(b.particles.x[i][d] > b.domain.lo[d] && b.particles.x[i][d] < b.domain.hi[d]))
+        throw std::invalid_argument(
+            "add_stress_layer: particle " + std::to_string(i) +
+            " lies outside the block's 'domain' (coordinate " + std::to_string(d) + " = " +
+            std::to_string(b.particles.x[i][d]) + " m, allowed (" + std::to_string(b.domain.lo[d]) +
+            ", " + std::to_string(b.domain.hi[d]) +
+            ")): the layer's partners assume a lattice inside the box");
+  if (b.particles.size() != b.particles.n_real)
+    throw std::invalid_argument(
+        "add_stress_layer: the block already has boundary particles (call it once)");
   stress_layer<Dim, Scalar> layer;
   layer.sigma_far = sigma_far;
   layer.ramp_steps = ramp_steps;

@@ -78,8 +78,9 @@ std::vector<vector_t<Scalar, 2>> search_points(const well<Scalar>& w, Scalar spa
 /// water too: the well holds the fluid). Wells and hydraulic fractures set
 /// the particle state to water, natural fractures to damaged (a particle
 /// claimed by both stays water). Throws std::invalid_argument naming the
-/// field when a primitive leaves the particles' bounding box or a radius or
-/// spacing is not positive.
+/// field when the particle set is empty, a primitive leaves the particles' bounding box
+/// (the domain), a primitive marks no particle (it lies in a hole, or the search radius is
+/// too small), or a radius or spacing is not finite and positive. Nothing is marked then.
 template <class Scalar>
 domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Scalar>& net,
                          Scalar search_radius, Scalar point_spacing) {
@@ -87,6 +88,12 @@ domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Sca
     throw std::invalid_argument("mark_domain: 'search_radius' must be finite and > 0 m");
   if (!(point_spacing > 0) || !std::isfinite(point_spacing))
     throw std::invalid_argument("mark_domain: 'point_spacing' must be finite and > 0 m");
+  if (ps.n_real == 0)
+    throw std::invalid_argument("mark_domain: the particle set is empty (n_real = 0)");
+  for (const auto& w : net.wells)
+    if (!(w.radius > 0) || !std::isfinite(w.radius) || !w.centre.allFinite())
+      throw std::invalid_argument(
+          "mark_domain: well 'radius' must be finite and > 0 m and its 'centre' finite");
   vector_t<Scalar, 2> lo = ps.x[0], hi = ps.x[0];
   for (std::size_t i = 0; i < ps.n_real; ++i) {
     lo = lo.cwiseMin(ps.x[i]);
@@ -104,14 +111,21 @@ domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Sca
       if (!inside(p))
         throw std::invalid_argument(std::string("mark_domain: a point of '") + field +
                                     "' lies outside the particles' domain");
+    bool any = false;
     for (std::size_t i = 0; i < ps.n_real; ++i) {
       bool hit = false;
       for (const auto& p : pts) hit = hit || (ps.x[i] - p).squaredNorm() <= r2;
       if (!hit) continue;
+      any = true;
       if (marks.kind[i] != mark_kind::none && kind == mark_kind::natural) continue;
       marks.kind[i] = kind;
       marks.index[i] = idx;
     }
+    if (!any && kind != mark_kind::well)  // a well also marks the particles it encloses
+      throw std::invalid_argument(std::string("mark_domain: '") + field + "' " +
+                                  std::to_string(idx) +
+                                  " marks no particle (it lies in a hole or gap, or "
+                                  "'search_radius' is below the distance to the particles)");
   };
   for (std::size_t k = 0; k < net.natural.size(); ++k)
     mark(search_points(net.natural[k], point_spacing), mark_kind::natural, std::int32_t(k),
@@ -121,13 +135,20 @@ domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Sca
          "hydraulic");
   for (std::size_t k = 0; k < net.wells.size(); ++k) {
     const auto& w = net.wells[k];
-    if (!(w.radius > 0)) throw std::invalid_argument("mark_domain: well 'radius' must be > 0 m");
     mark(search_points(w, point_spacing), mark_kind::well, std::int32_t(k), "wells");
     for (std::size_t i = 0; i < ps.n_real; ++i)
       if ((ps.x[i] - w.centre).squaredNorm() <= w.radius * w.radius) {
         marks.kind[i] = mark_kind::well;
         marks.index[i] = std::int32_t(k);
       }
+  }
+  for (std::size_t k = 0; k < net.wells.size(); ++k) {
+    bool any = false;
+    for (std::size_t i = 0; i < ps.n_real && !any; ++i)
+      any = marks.kind[i] == mark_kind::well && marks.index[i] == std::int32_t(k);
+    if (!any)
+      throw std::invalid_argument("mark_domain: 'wells' " + std::to_string(k) +
+                                  " marks no particle (it lies in a hole or gap)");
   }
   for (std::size_t i = 0; i < ps.n_real; ++i) {
     if (marks.kind[i] == mark_kind::none) continue;
