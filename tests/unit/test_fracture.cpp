@@ -755,3 +755,71 @@ TEST_CASE("stepper: the paper's Mohr-Coulomb fails uniaxial tension in shear", "
   CHECK(shear == st.particles().n_real);
   CHECK(st.events().size() == st.particles().n_real);
 }
+
+namespace {
+
+template <class Config>
+struct moving_ghosts : Config {
+  using pair_rule = iksph::extrapolated_pair_rule<double, true>;
+};
+
+/// Largest relative error |L - G| / |G| (max norms) over the intact particles within 2h of a
+/// damaged half-space (the 8 left columns of a 24 x 16 block), for the linear velocity field
+/// v = G x, where the exact gradient is G. Rows within 2h of the top and bottom are skipped
+/// (free surfaces there truncate the kernel for every rule alike).
+template <class Config>
+double wall_gradient_error() {
+  const double dx = 0.01, h = 1.3 * dx;
+  const std::int64_t nx = 24, ny = 16, wall = 8;
+  auto b = rock_block(nx, ny, dx);
+  for (std::int64_t i = 0; i < wall; ++i)
+    for (std::int64_t j = 0; j < ny; ++j) b.particles.state[site(b, i, j)] = st_damaged;
+  iksph::tensor_t<double, 2> g;
+  g << 1.0, 0.4, -0.3, 0.7;  // 1/s: stretch, shear and spin
+  iksph::stepper<Config> s(b.particles, rock_policies<Config>(dx));
+  for (std::size_t i = 0; i < s.particles().n_real; ++i)
+    if (s.particles().state[i] == st_intact) s.set_velocity(i, g * s.particles().x[i]);
+  s.update_material(1e-12);  // the velocity-gradient pass (and a negligible material update)
+  const double xw = wall * dx, y_lo = 2 * h, y_hi = ny * dx - 2 * h;
+  double worst = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < s.particles().n_real; ++i) {
+    const auto& x = s.particles().x0[i];
+    if (s.particles().state[i] != st_intact || x[0] - xw > 2 * h || x[1] < y_lo || x[1] > y_hi)
+      continue;
+    worst = std::max(
+        worst, (s.velocity_gradients()[i] - g).cwiseAbs().maxCoeff() / g.cwiseAbs().maxCoeff());
+    ++count;
+  }
+  CHECK(count > 0);
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("pair rules: moving ghosts give the exact gradient of a linear field at a crack face",
+          "[fracture]") {
+  using paper = fracturing_solid<iksph::mohr_coulomb<>>;
+  const double e_moving = wall_gradient_error<moving_ghosts<paper>>();
+  const double e_paper = wall_gradient_error<paper>();
+  const double e_shielded = wall_gradient_error<shielded<paper>>();
+  std::printf(
+      "pair rules: max relative error of L at a damaged face, v = G x: moving ghosts %.3g, "
+      "paper (frozen ghosts) %.3g, shielded (ghosts left out) %.3g\n",
+      e_moving, e_paper, e_shielded);
+  // Moving ghosts: L = a_int (I - Mg)^-T is exact when the full kernel moment is I; on the
+  // h = 1.3 dx lattice |M - I| = 2.6e-2 (docs/status.md), so a few percent is the floor.
+  CHECK(e_moving < 0.05);
+  // Frozen ghosts anchor the face (their velocity is 0, not G x): an O(1) error; leaving them
+  // out truncates the kernel: about half the gradient is missing at the first row.
+  CHECK(e_paper > 0.3);
+  CHECK(e_shielded > 0.3);
+}
+
+TEST_CASE("pair rules: moving ghosts with shielding separate the faces of a one-particle band",
+          "[fracture]") {
+  using paper = fracturing_solid<iksph::mohr_coulomb<>>;
+  // As with shielded_pair_rule: every pair across the band is cut, and the band's extrapolated
+  // velocity is that of the face itself, so the face left of the band sees no motion at all.
+  CHECK(max_gradient_left_of_band<moving_ghosts<paper>>() == 0);
+}

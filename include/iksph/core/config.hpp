@@ -1,6 +1,8 @@
 // Configuration bundles: named policy aliases composed into a stepper, and their checks.
 #pragma once
 
+#include <concepts>
+
 #include "iksph/boundary/concept.hpp"
 #include "iksph/core/particles.hpp"
 #include "iksph/correction/concept.hpp"
@@ -60,6 +62,16 @@ consteval bool check_config() {
       "Config::integrator must model iksph::TimeIntegrator (iksph/integrate/concept.hpp)");
   static_assert(Boundary<typename C::boundary, particle_set<D, S>>,
                 "Config::boundary must model iksph::Boundary (iksph/boundary/concept.hpp)");
+  static_assert(
+      FractureCriterion<typename C::fracture>,
+      "Config::fracture must model iksph::FractureCriterion (iksph/fracture/concept.hpp)");
+  static_assert(std::default_initializable<typename C::fracture>,
+                "Config::fracture must be default constructible (stepper<Config>::policies "
+                "default-initialises it)");
+  static_assert(PairRule<typename C::pair_rule>,
+                "Config::pair_rule must model iksph::PairRule (iksph/fracture/pair_rule.hpp)");
+  static_assert(FluidLoading<typename C::fluid_loading>,
+                "Config::fluid_loading must model iksph::FluidLoading (iksph/loading/concept.hpp)");
   return true;
 }
 

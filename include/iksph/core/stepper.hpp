@@ -4,23 +4,30 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <span>
 #include <stdexcept>
-#include <string>
 #include <utility>
 #include <vector>
 
 #include "iksph/core/config.hpp"
+#include "iksph/core/diagnostics.hpp"
 #include "iksph/core/particles.hpp"
 #include "iksph/core/stepper_options.hpp"
 #include "iksph/core/types.hpp"
+#include "iksph/detail/bounded_inverse.hpp"
 #include "iksph/detail/openmp.hpp"
+#include "iksph/fracture/ghost_force.hpp"
+#include "iksph/fracture/pair_rule.hpp"
 #include "iksph/fracture/state.hpp"
 #include "iksph/fracture/tracker.hpp"
 #include "iksph/search/neighbour_list.hpp"
 
 namespace iksph {
+
+namespace detail {
+template <class Config>
+struct checkpoint_access;  // io/checkpoint.hpp
+}  // namespace detail
 
 /// One SPH solid advanced in time with the policies of `Config`.
 ///
@@ -78,6 +85,10 @@ class stepper {
   /// water loading is on; otherwise every particle is treated as intact.
   static constexpr bool has_states = has_fracture || has_fluid;
   static constexpr bool has_shielding = has_states && pair_rule_type::shields;
+  /// Failed neighbours enter the velocity gradient with the velocity extrapolated from i.
+  static constexpr bool has_extrapolation = has_states && extrapolates_failed<pair_rule_type>;
+  /// A per-particle matrix B multiplies sigma_i in the momentum sum.
+  static constexpr bool has_b = has_correction || has_extrapolation;
   static constexpr bool has_boundary = boundary_type::enabled;
 
   /// The policy objects, by slot name. Empty ("off") policies take no space.
@@ -97,16 +108,12 @@ class stepper {
     [[no_unique_address]] search_type search = search_type{};
   };
 
-  /// Takes the particles (validated) and the policies; computes the initial
-  /// neighbour lists, stresses and forces. Throws std::invalid_argument on
-  /// inconsistent input, naming the field.
+  /// Takes the particles (validated) and the policies; computes the initial neighbour lists,
+  /// stresses and forces. Throws std::invalid_argument on inconsistent input, naming the field.
   stepper(particles_type particles, policies pol, options_type opt = {})
       : ps_(std::move(particles)), pol_(std::move(pol)), opt_(opt) {
     ps_.validate();
-    if (!(opt_.skin_factor >= 0) || !std::isfinite(opt_.skin_factor))
-      throw std::invalid_argument("stepper: 'skin_factor' must be finite and >= 0");
-    if (!(opt_.fixed_dt >= 0) || !std::isfinite(opt_.fixed_dt))
-      throw std::invalid_argument("stepper: 'fixed_dt' must be finite and >= 0 s (0 = CFL)");
+    opt_.validate();
     if constexpr (requires { pol_.viscosity.validate(); }) pol_.viscosity.validate();
     if constexpr (!has_boundary) {
       if (ps_.boundary_count() != 0)
@@ -119,7 +126,7 @@ class stepper {
     s_rho2_.assign(n, tensor_type::Zero());
     vol_.assign(n, scalar_type(0));
     if constexpr (has_artificial_stress) r_.assign(n, tensor_type::Zero());
-    if constexpr (has_correction) b_.assign(nr, tensor_type::Identity());
+    if constexpr (has_b) b_.assign(nr, tensor_type::Identity());
     if constexpr (has_hourglass) f_.assign(nr, tensor_type::Identity());
     if constexpr (has_energy && has_viscosity) heat_.assign(nr, scalar_type(0));
     c_ = std::sqrt((pol_.eos.bulk_modulus() + scalar_type(4) / 3 * pol_.stress.shear_modulus()) /
@@ -137,8 +144,6 @@ class stepper {
             "stepper: 'artificial_stress.spacing(h)' must lie inside the kernel support");
       inv_w_dx_ = 1 / w_dx;
     }
-    if (!(opt_.discrimination_factor > 0) || !std::isfinite(opt_.discrimination_factor))
-      throw std::invalid_argument("stepper: 'discrimination_factor' must be finite and > 0");
     spacing_ = std::pow(ps_.mass[0] / pol_.eos.reference_density(), scalar_type(1) / dimension);
     if constexpr (requires { pol_.fluid_loading.schedule.validate(); })
       pol_.fluid_loading.schedule.validate();
@@ -159,12 +164,10 @@ class stepper {
       tracker_.flood(ps_, nl_, opt_.discrimination_factor * spacing_, {}, 0, t_, p_l_, true);
       if constexpr (has_shielding) refresh_shielding();
     }
-    if constexpr (has_correction) velocity_gradient_pass();
+    if constexpr (has_b) velocity_gradient_pass();
     refresh_derived(0, n);
     compute_forces();
   }
-
-  // ---- driving --------------------------------------------------------------
 
   /// Advances one step with the CFL (or fixed) time step; returns dt in s.
   scalar_type step() {
@@ -194,8 +197,6 @@ class stepper {
     if (a2 > 0) dt = std::min(dt, cfl * std::sqrt(h_ / std::sqrt(a2)));
     return dt;
   }
-
-  // ---- operations used by integrators (StepperOperations) ------------------
 
   /// v += dt (a - gamma v) for real particles; constraints and boundary re-applied.
   void kick(scalar_type dt) {
@@ -261,8 +262,6 @@ class stepper {
     for (std::ptrdiff_t i = 0; i < nr; ++i) a_[i] = acceleration_of(static_cast<std::size_t>(i));
   }
 
-  // ---- state and diagnostics -----------------------------------------------
-
   [[nodiscard]] const particles_type& particles() const noexcept { return ps_; }
   [[nodiscard]] const policies& policy() const noexcept { return pol_; }
   /// Mutable policies (e.g. to change the damping or the confining stress
@@ -291,34 +290,25 @@ class stepper {
   }
 
   /// Total kinetic energy sum m |v|^2 / 2 of real particles, J (J/m in 2D).
-  [[nodiscard]] scalar_type kinetic_energy() const {
-    scalar_type k = 0;
-    for (std::size_t i = 0; i < ps_.n_real; ++i) k += ps_.mass[i] * ps_.v[i].squaredNorm();
-    return k / 2;
-  }
+  [[nodiscard]] scalar_type kinetic_energy() const { return detail::kinetic_energy(ps_); }
 
-  /// Stored elastic energy of linear isotropic elasticity,
-  /// sum V_i (p^2 / (2K) + tau:tau / (4G)) over real particles (tau including
-  /// tau_zz in plane strain), J (J/m in 2D). Exact for the linear EOS.
+  /// Stored elastic energy sum V_i (p^2 / (2K) + tau:tau / (4G)) over real particles (tau_zz
+  /// included in plane strain), J (J/m in 2D). Exact for the linear EOS.
   [[nodiscard]] scalar_type elastic_energy() const {
-    const scalar_type k = pol_.eos.bulk_modulus(), g = pol_.stress.shear_modulus();
-    scalar_type u = 0;
-    for (std::size_t i = 0; i < ps_.n_real; ++i) {
-      scalar_type tt = ps_.tau[i].squaredNorm();
-      if constexpr (dimension == 2) tt += ps_.tau_zz[i] * ps_.tau_zz[i];
-      u += ps_.mass[i] / ps_.rho[i] * (ps_.p[i] * ps_.p[i] / (2 * k) + tt / (4 * g));
-    }
-    return u;
+    return detail::elastic_energy(ps_, pol_.eos.bulk_modulus(), pol_.stress.shear_modulus());
   }
 
   /// Total linear momentum sum m v of real particles, kg m/s.
-  [[nodiscard]] vector_type momentum() const {
-    vector_type m = vector_type::Zero();
-    for (std::size_t i = 0; i < ps_.n_real; ++i) m += ps_.mass[i] * ps_.v[i];
-    return m;
-  }
+  [[nodiscard]] vector_type momentum() const { return detail::momentum(ps_); }
 
  private:
+  template <class C>
+  friend struct detail::checkpoint_access;
+  /// The matrix a failed neighbour's force on i is built from (fracture/ghost_force.hpp).
+  tensor_type ghost_matrix(std::size_t i, const tensor_type& si) const {
+    if constexpr (has_extrapolation) return b_[i];
+    return si;
+  }
   void refresh_shielding() {
     tracker_.compute_shielding(ps_, nl_, pol_.pair_rule.shield_radius(h_));
   }
@@ -345,14 +335,9 @@ class stepper {
       const scalar_type rho = ps_.rho[i];
       vol_[i] = ps_.mass[i] / rho;
       const tensor_type sigma = ps_.tau[i] - ps_.p[i] * tensor_type::Identity();
-      if constexpr (has_correction) {
-        if (i < ps_.n_real)
-          s_rho2_[i].noalias() = sigma * b_[i] / (rho * rho);
-        else
-          s_rho2_[i] = sigma / (rho * rho);
-      } else {
-        s_rho2_[i] = sigma / (rho * rho);
-      }
+      s_rho2_[i] = sigma / (rho * rho);
+      if constexpr (has_b)
+        if (i < ps_.n_real) s_rho2_[i] = s_rho2_[i] * b_[i];
       if constexpr (has_artificial_stress) r_[i] = pol_.artificial_stress.particle_term(sigma, rho);
     }
   }
@@ -370,26 +355,44 @@ class stepper {
       }
       const vector_type xi = ps_.x[i], vi = ps_.v[i];
       tensor_type a = tensor_type::Zero(), m = tensor_type::Zero();
+      [[maybe_unused]] tensor_type mg = tensor_type::Zero();  // moment of failed neighbours
+      [[maybe_unused]] bool ghosts = false;
       const auto row = nl_(static_cast<index_type>(i));
       for (std::size_t q = 0; q < row.size(); ++q) {
         const index_type j = row[q];
+        [[maybe_unused]] bool failed = false;
         if constexpr (has_states) {
-          if (j < ps_.n_real && !tracker_type::intact(ps_, j) &&
-              !pair_rule_type::failed_in_velocity_gradient)
+          failed = j < ps_.n_real && !tracker_type::intact(ps_, j);
+          if (failed && !pair_rule_type::failed_in_velocity_gradient && !has_extrapolation)
             continue;
-          if constexpr (has_shielding)
-            if (!tracker_.pair_weights()[nl_.offsets[i] + q]) continue;
+          if constexpr (has_shielding)  // a cut pair: no partner, or a moving ghost
+            if (tracker_.pair_weights()[nl_.offsets[i] + q] != 1 && !(failed = has_extrapolation))
+              continue;
         }
         const vector_type dx = xi - ps_.x[j];
         const scalar_type r2 = dx.squaredNorm();
         if (r2 >= support2_) continue;
         const vector_type gw = pol_.kernel.gradient_over_r(std::sqrt(r2)) * dx;
         const vector_type vgw = vol_[j] * gw;
+        if constexpr (has_extrapolation) {
+          if (failed) {  // v_j = v_i + L_i (x_j - x_i): contributes L_i mg^T to a
+            mg.noalias() -= vgw * dx.transpose();
+            ghosts = true;
+            continue;
+          }
+        }
         a.noalias() += (ps_.v[j] - vi) * vgw.transpose();
         if constexpr (has_correction) m.noalias() -= vgw * dx.transpose();
       }
+      // With moving ghosts L = a_int + L Mg^T: L = a_int C^T, C = (I - Mg)^-1 (bounded); with
+      // correction, L (M_int + Mg)^T = a_int + L Mg^T: the correction over intact neighbours.
       if constexpr (has_correction) {
         b_[i] = pol_.correction.correction_matrix(m);
+        l_[i].noalias() = a * b_[i].transpose();
+      } else if constexpr (has_extrapolation) {
+        b_[i] = ghosts ? detail::bounded_inverse<scalar_type, dimension>(
+                             tensor_type::Identity() - mg, scalar_type(0.5))
+                       : tensor_type::Identity();
         l_[i].noalias() = a * b_[i].transpose();
       } else {
         l_[i] = a;
@@ -433,20 +436,20 @@ class stepper {
       const vector_type gw = pol_.kernel.gradient_over_r(r) * dx;
       if constexpr (has_states) {
         if (j < ps_.n_real && !tracker_type::intact(ps_, j)) {
-          // A failed neighbour is a stress ghost: zero stress if dry, the
-          // pair stress -p_l n n^T (n from water j to solid i) if water.
-          vector_type f = si * gw;
-          if constexpr (has_fluid) {
-            if (ps_.state[j] == static_cast<std::uint8_t>(particle_state::water)) {
-              const scalar_type rj = ps_.rho[j];
-              f -= (p_l_ / (rj * rj * r2)) * dx.dot(gw) * dx;
-            }
-          }
+          const bool water =
+              has_fluid && ps_.state[j] == static_cast<std::uint8_t>(particle_state::water);
+          const vector_type f = detail::ghost_force<has_extrapolation>(
+              ghost_matrix(i, si), gw, dx, r2, water ? p_l_ : scalar_type(0), ps_.rho[j]);
           acc.noalias() += ps_.mass[j] * f;
           continue;
         }
-        if constexpr (has_shielding)
-          if (!tracker_.pair_weights()[nl_.offsets[i] + q]) continue;
+        if constexpr (has_shielding) {
+          const std::uint8_t w = tracker_.pair_weights()[nl_.offsets[i] + q];
+          if (has_extrapolation && has_fluid && w == 2)  // across a water-filled crack:
+            acc.noalias() += ps_.mass[j] * detail::ghost_force<has_extrapolation>(
+                                               ghost_matrix(i, si), gw, dx, r2, p_l_, ps_.rho[j]);
+          if (w != 1) continue;  // the pair is cut
+        }
       }
       tensor_type t = si + s_rho2_[j];
       if constexpr (has_artificial_stress)

@@ -1,6 +1,9 @@
 // Run-time options of the stepper that belong to no single policy.
 #pragma once
 
+#include <cmath>
+#include <stdexcept>
+
 #include "iksph/core/types.hpp"
 
 namespace iksph {
@@ -18,6 +21,18 @@ struct stepper_options {
   Scalar discrimination_factor = 2;
   /// Body force per unit mass (gravity), m/s^2.
   vector_t<Scalar, Dim> body_force = vector_t<Scalar, Dim>::Zero();
+
+  /// Throws std::invalid_argument naming the first field out of its range.
+  void validate() const {
+    if (!(skin_factor >= 0) || !std::isfinite(skin_factor))
+      throw std::invalid_argument("stepper: 'skin_factor' must be finite and >= 0");
+    if (!(fixed_dt >= 0) || !std::isfinite(fixed_dt))
+      throw std::invalid_argument("stepper: 'fixed_dt' must be finite and >= 0 s (0 = CFL)");
+    if (!(discrimination_factor > 0) || !std::isfinite(discrimination_factor))
+      throw std::invalid_argument("stepper: 'discrimination_factor' must be finite and > 0");
+    if (!body_force.allFinite())
+      throw std::invalid_argument("stepper: 'body_force' must be finite (m/s^2)");
+  }
 };
 
 }  // namespace iksph

@@ -16,7 +16,8 @@ namespace iksph {
 /// - `f.evaluate(s1, s2, s3)` -> failure_mode: none, tensile or shear.
 ///
 /// Write your own (e.g. Drucker-Prager, Hoek-Brown): see
-/// examples/custom_criterion.cpp.
+/// examples/custom_criterion/ (its README.md lists what the stepper passes and expects; the type
+/// must also be default constructible, as stepper<Config>::policies default-initialises the slot).
 template <class F>
 concept FractureCriterion = requires(const F f, typename F::scalar_type s) {
   typename F::scalar_type;

@@ -63,7 +63,46 @@ struct shielded_pair_rule {
   Scalar k_;
 };
 
+/// The paper's rule with moving ghosts: failed neighbours enter the velocity gradient of an intact
+/// particle i with the velocity extrapolated from i, v_j = v_i + L_i (x_j - x_i), instead of
+/// their own (zero: failed particles are frozen). Solving L_i = sum_intact + L_i Mg^T for L_i
+/// gives L_i = a_int C_i^T with C_i = (I - Mg_i)^-1 (Mg_i the kernel moment of the failed
+/// neighbours; with gradient correction it is the correction over the intact neighbours alone);
+/// sigma_i C_i replaces sigma_i in the momentum sum, so that both passes stay consistent. A crack
+/// face then deforms like a free (or pressurised) surface instead of being anchored to the frozen
+/// particles in front of it, and a water-filled hole carries its wall pressure
+/// (docs/validation.md). With `Shield = true` intact pairs across a failed particle are also cut
+/// (three-point shielding, as `shielded_pair_rule`), which opens a one-particle-wide band.
+template <std::floating_point Scalar = double, bool Shield = false>
+struct extrapolated_pair_rule {
+  using scalar_type = Scalar;
+  static constexpr bool failed_in_velocity_gradient = true;
+  static constexpr bool extrapolate_failed = true;
+  static constexpr bool shields = Shield;
+
+  explicit extrapolated_pair_rule(Scalar radius_over_h = Scalar(0.45)) : k_(radius_over_h) {
+    if (!(radius_over_h > 0 && radius_over_h < 2))
+      throw std::invalid_argument("extrapolated_pair_rule: 'radius_over_h' must lie in (0, 2)");
+  }
+  [[nodiscard]] Scalar shield_radius(Scalar h) const noexcept { return Shield ? k_ * h : 0; }
+
+ private:
+  Scalar k_;
+};
+
+/// Whether pair rule P extrapolates the velocity of failed neighbours (optional member
+/// `P::extrapolate_failed`, false when absent).
+template <class P>
+inline constexpr bool extrapolates_failed = [] {
+  if constexpr (requires { P::extrapolate_failed; })
+    return static_cast<bool>(P::extrapolate_failed);
+  else
+    return false;
+}();
+
 static_assert(PairRule<paper_pair_rule<double>>);
+static_assert(PairRule<extrapolated_pair_rule<double>>);
+static_assert(PairRule<extrapolated_pair_rule<double, true>>);
 static_assert(PairRule<shielded_pair_rule<double>>);
 
 }  // namespace iksph

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "iksph/core/particles.hpp"
@@ -108,9 +109,10 @@ class fracture_tracker {
     return !queue_.empty();
   }
 
-  /// Per-pair weights of three-point shielding: 0 where a failed particle
-  /// lies within `radius` of the segment between two intact particles and
-  /// projects strictly inside it, else 1. Aligned with nl.indices.
+  /// Per-pair weights of three-point shielding, aligned with nl.indices: 1 for an intact pair; a
+  /// pair of intact particles is cut where a failed particle lies within `radius` of the segment
+  /// between them and projects strictly inside it: 2 if a water particle cuts it (a water-filled
+  /// crack lies between them), else 0 (a dry one).
   void compute_shielding(const particles_type& ps, const neighbour_list& nl, Scalar radius) {
     w_.assign(nl.indices.size(), 1);
     const Scalar r2 = radius * radius;
@@ -134,12 +136,19 @@ class fracture_tracker {
           const Scalar t = dim.dot(dij);
           if (t <= 0 || t >= len2) continue;
           if ((dim - (t / len2) * dij).squaredNorm() < r2) {
-            w_[nl.offsets[i] + a] = 0;
-            break;
+            const bool wet = ps.state[m] == static_cast<std::uint8_t>(particle_state::water);
+            w_[nl.offsets[i] + a] = wet ? 2 : 0;
+            if (wet) break;
           }
         }
       }
     }
+  }
+
+  /// Replaces the event log and the shielding weights (restart from a checkpoint).
+  void restore(std::vector<event_type> events, std::vector<std::uint8_t> weights) {
+    events_ = std::move(events);
+    w_ = std::move(weights);
   }
 
  private:
