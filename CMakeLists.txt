@@ -25,6 +25,9 @@ option(IKSPH_BUILD_BENCHMARKS "Build the iksph benchmarks" ${PROJECT_IS_TOP_LEVE
 option(IKSPH_BUILD_EXAMPLES "Build the iksph examples" ${PROJECT_IS_TOP_LEVEL})
 option(IKSPH_WARNINGS_AS_ERRORS "Add -Werror to iksph's own tests, benchmarks and examples" OFF)
 option(IKSPH_INSTALL "Generate the install rules of iksph" ${PROJECT_IS_TOP_LEVEL})
+option(IKSPH_BUILD_APP
+       "Build the iksph app (needs toml++ 3 and CLI11 2; skipped with a message without them)"
+       ${PROJECT_IS_TOP_LEVEL})
 
 include(GNUInstallDirs)
 
@@ -72,8 +75,17 @@ target_compile_options(iksph_warnings INTERFACE
 if(IKSPH_BUILD_TESTS OR IKSPH_BUILD_BENCHMARKS)
   enable_testing()
 endif()
+# The app before the tests: tests/app/CMakeLists.txt needs its target iksph_app.
+if(IKSPH_BUILD_APP)
+  add_subdirectory(app)
+endif()
 if(IKSPH_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+# Fuzzing (issue #6): the corpus replay test fuzz/replay_corpus; -DIKSPH_BUILD_FUZZ=ON (clang)
+# adds the libFuzzer target fuzz_scene (fuzz/README.md).
+if(IKSPH_BUILD_APP AND IKSPH_BUILD_TESTS AND TARGET iksph_app)
+  add_subdirectory(fuzz)
 endif()
 if(IKSPH_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -9,6 +9,8 @@ packages=(
   catch2 libbenchmark-dev  # tests and benchmarks
   clang-format             # formatting (.clang-format)
   python3 python3-numpy python3-matplotlib  # post-processing of the examples
+  libtomlplusplus-dev libcli11-dev          # the app: TOML scenes, command line
+  python3-vtk9                              # the app's test: VTK's own reader of its VTU files
 )
 
 missing=()

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The main job: install packages, build the flagship example kirsch_hole in Release and run it
-# from the repository root. Its output goes to the terminal and to results/kirsch_hole.log; the
-# example writes its files into $IKSPH_RESULTS_DIR (results/). Extra arguments go to the example.
+# The main job: install packages, build in Release and run from the repository root
+#  1. the validation flagship kirsch_hole (results/kirsch_hole.{log,csv,png}; extra arguments go
+#     to it), then
+#  2. one of the paper's cases through the app: B2 (theta = 50 deg) at 60 x 60 particles with the
+#     paper's loading rate per unit length (results/B2_res60/: summary.json, CSVs, VTU/PVD and
+#     the pictures of scripts/plot_run.py). Set IKSPH_MAIN_JOB_PAPER=0 to skip it.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -16,7 +19,7 @@ if [[ ! -f examples/kirsch_hole.cpp && ! -f examples/kirsch_hole/CMakeLists.txt 
        "examples/kirsch_hole/CMakeLists.txt), so there is nothing to run"
 fi
 
-cmake --preset release
+cmake --preset release -DIKSPH_APP_ALL_CONFIGURATIONS=OFF  # the app's default configuration only
 cmake --build --preset release -j2 --target kirsch_hole
 exe=build/release/examples/kirsch_hole
 [[ -x "$exe" ]] || fail "the build did not produce $exe"
@@ -33,5 +36,17 @@ if [[ -f examples/kirsch_hole.py ]]; then
   py=python3
   [[ -x /usr/bin/python3 ]] && py=/usr/bin/python3  # Debian's, with numpy and matplotlib
   "$py" examples/kirsch_hole.py "$IKSPH_RESULTS_DIR"
+fi
+
+if [[ "${IKSPH_MAIN_JOB_PAPER:-1}" != 0 ]]; then
+  cmake --build --preset release -j2 --target iksph_app
+  app=build/release/app/iksph
+  [[ -x "$app" ]] || fail "the build did not produce $app (are libtomlplusplus-dev and libcli11-dev installed?)"
+  out="$IKSPH_RESULTS_DIR/B2_res60"
+  echo "main_job: running $app run scenes/paper/B2.toml --resolution 60 (outputs in $out)"
+  "$app" run scenes/paper/B2.toml --resolution 60 --output "$out"
+  py=python3
+  [[ -x /usr/bin/python3 ]] && py=/usr/bin/python3
+  "$py" scripts/plot_run.py "$out"
 fi
 echo "main_job: done; results in $IKSPH_RESULTS_DIR"

@@ -1,0 +1,77 @@
+// The app's pre-built configurations: kernel x criterion x pair rule (compile time); viscosity,
+// artificial stress and damping are run-time parameters of the policies.
+#pragma once
+
+#include <filesystem>
+
+#include "iksph/kernel/cubic_spline.hpp"
+#include "iksph/kernel/wendland_c2.hpp"
+#include "iksph/presets/two_phase_iksph.hpp"
+#include "iksph/stabilisation/gray_monaghan_swift.hpp"
+
+#include "output.hpp"
+#include "scene.hpp"
+
+namespace iksph_app {
+
+/// Gray-Monaghan-Swift artificial stress that a scene can switch off at run time
+/// (method.artificial_stress = 0): then every term is exactly zero.
+struct switchable_artificial_stress {
+  using scalar_type = double;
+  static constexpr int dimension = 2;
+  static constexpr bool enabled = true;
+  using tensor_type = iksph::tensor_t<double, 2>;
+
+  switchable_artificial_stress() = default;
+  /// epsilon >= 0 (0: off), exponent n in [1, 16], dx/h > 0.
+  switchable_artificial_stress(double epsilon, int n, double dx_over_h)
+      : gms_(epsilon, n, dx_over_h), on_(epsilon > 0) {}
+
+  [[nodiscard]] tensor_type particle_term(const tensor_type& sigma, double rho) const {
+    return on_ ? gms_.particle_term(sigma, rho) : tensor_type::Zero();
+  }
+  [[nodiscard]] double pair_factor(double w_ratio) const noexcept {
+    return on_ ? gms_.pair_factor(w_ratio) : 0.0;
+  }
+  [[nodiscard]] double spacing(double h) const noexcept { return gms_.spacing(h); }
+
+ private:
+  iksph::gray_monaghan_swift<2> gms_{0.0, 4};
+  bool on_ = false;
+};
+
+static_assert(iksph::ArtificialStress<switchable_artificial_stress>);
+
+/// 2P-IKSPH (presets::two_phase_iksph<2>) with the scene's kernel, criterion and pair rule.
+template <class Kernel, class Criterion, class PairRule>
+struct app_config : iksph::presets::two_phase_iksph<2> {
+  using kernel = Kernel;
+  using fracture = Criterion;
+  using pair_rule = PairRule;
+  using artificial_stress = switchable_artificial_stress;
+};
+
+/// How a run is driven from the command line.
+struct run_options {
+  std::filesystem::path output;  ///< results folder
+  bool quiet = false;            ///< no progress bar
+  bool check_only = false;       ///< build the particles and the stepper, then stop
+};
+
+/// What a run (or a check) produced.
+struct run_outcome {
+  run_summary summary;
+  std::filesystem::path directory;  ///< empty for a check
+  bool diverged = false;
+};
+
+/// Builds the scene through `Config` and runs it (definition in run.hpp, instantiated once per
+/// built configuration).
+template <class Config>
+run_outcome run_scene(const scene_spec& scene, const run_options& opt);
+
+/// Picks the configuration of the scene's [method] and runs it. Throws scene_error when this
+/// binary was built without that configuration (IKSPH_APP_ALL_CONFIGURATIONS=OFF).
+run_outcome dispatch(const scene_spec& scene, const run_options& opt);
+
+}  // namespace iksph_app

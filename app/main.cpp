@@ -1,0 +1,146 @@
+// iksph: run or check a TOML scene of the 2P-IKSPH library (docs/scene-format.md).
+//   iksph run scenes/paper/B2.toml --resolution 60
+//   iksph check scenes/paper/*.toml
+// Exit status: 0 success, 1 a scene (or option) error, 2 a run failure, 3 the run diverged.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "iksph/version.hpp"
+
+#include "config.hpp"
+#include "output.hpp"
+#include "scene.hpp"
+
+namespace {
+
+using namespace iksph_app;
+
+std::string load_text(const char* name,
+                      const std::optional<iksph::characteristic_load<double>>& l) {
+  char b[96];
+  if (l)
+    std::snprintf(b, sizeof b, "%s %.3f MPa (step %zu)", name, l->pressure / 1e6, l->step);
+  else
+    std::snprintf(b, sizeof b, "%s not reached", name);
+  return b;
+}
+
+/// Reads a scene; `resolution` (particles along x) replaces the file's unless it is nullopt.
+scene_spec load(const std::filesystem::path& file, std::optional<int> resolution) {
+  scene_spec s = read_scene(file);
+  if (resolution) apply_resolution(s, *resolution);
+  return s;
+}
+
+int check(const std::vector<std::string>& files, std::optional<int> resolution) {
+  int failed = 0;
+  for (const auto& f : files) {
+    try {
+      const scene_spec s = load(f, resolution);
+      run_options o;
+      o.check_only = true;
+      const run_outcome r = dispatch(s, o);
+      std::printf(
+          "%s: ok (%s: %d x %d particles = %zu + %zu boundary, dx %.4g m, %zu wells, %zu "
+          "fractures, %s, %s, %s rule, %.4g %s)\n",
+          f.c_str(), s.name.c_str(), s.resolution,
+          static_cast<int>(std::lround(s.height() / s.dx())), r.summary.particles,
+          r.summary.boundary_particles, s.dx(), s.wells.size(), s.fractures.size(),
+          to_string(s.kernel), to_string(s.criterion), to_string(s.pair_rule), s.rate,
+          to_string(s.rate_unit));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "iksph check: %s\n", e.what());
+      ++failed;
+    }
+  }
+  return failed ? 1 : 0;
+}
+
+int run(const std::string& file, std::optional<int> resolution, const std::string& output,
+        bool quiet) {
+  scene_spec s;
+  try {
+    s = load(file, resolution);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "iksph run: %s\n", e.what());
+    return 1;
+  }
+  run_options o;
+  o.quiet = quiet;
+  if (!output.empty())
+    o.output = output;
+  else if (!s.directory.empty())
+    o.output = s.directory;
+  else if (s.resolution != s.file_resolution)
+    o.output = std::filesystem::path("results") / (s.name + "_res" + std::to_string(s.resolution));
+  else
+    o.output = std::filesystem::path("results") / s.name;
+  try {
+    const run_outcome r = dispatch(s, o);
+    const auto& m = r.summary;
+    const double ps = double(m.particles) * double(m.steps);
+    std::printf(
+        "%s: %zu steps, %zu particles, %s wall (%.1f s, CPU %.1f s), %.0f ns/particle-step on "
+        "%d thread%s; %s, %s, %s; stop: %s; results in %s\n",
+        s.name.c_str(), m.steps, m.particles, format_duration(m.seconds).c_str(), m.seconds,
+        m.cpu_seconds, ps > 0 ? 1e9 * m.seconds / ps : 0.0, m.threads, m.threads == 1 ? "" : "s",
+        load_text("HF initiation", m.report.hf_initiation).c_str(),
+        load_text("approaching", m.report.approaching).c_str(),
+        load_text("NF initiation", m.report.nf_initiation).c_str(), m.stop_reason.c_str(),
+        r.directory.string().c_str());
+    if (r.diverged) {
+      std::fprintf(stderr,
+                   "iksph run: %s: the run diverged (non-finite kinetic energy) at step %zu\n",
+                   file.c_str(), m.steps);
+      return 3;
+    }
+    return 0;
+  } catch (const scene_error& e) {
+    std::fprintf(stderr, "iksph run: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "iksph run: %s: %s\n", file.c_str(), e.what());
+    return 2;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"iksph " IKSPH_VERSION_STRING
+               ": 2P-IKSPH hydraulic fracturing runs from TOML scenes (docs/scene-format.md)"};
+  app.set_version_flag("--version", std::string("iksph ") + IKSPH_VERSION_STRING);
+  app.require_subcommand(1);
+
+  int resolution = 0;
+  std::string scene_file, output;
+  bool quiet = false;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scene; write VTU/PVD, CSV and JSON results");
+  run_cmd->add_option("scene", scene_file, "Scene file (TOML)")->required();
+  run_cmd->add_option("--resolution,-r", resolution,
+                      "Particles along x instead of the scene's (keeps the physical loading rate)");
+  run_cmd->add_option("--output,-o", output,
+                      "Results folder (default: output.directory, else results/<name>)");
+  run_cmd->add_flag("--quiet,-q", quiet, "No progress bar");
+
+  std::vector<std::string> check_files;
+  int check_resolution = 0;
+  CLI::App* check_cmd =
+      app.add_subcommand("check", "Validate scenes (and build their particles) without running");
+  check_cmd->add_option("scenes", check_files, "Scene files (TOML)")->required();
+  check_cmd->add_option("--resolution,-r", check_resolution,
+                        "Check at this many particles along x");
+
+  CLI11_PARSE(app, argc, argv);
+  auto given = [](const CLI::App* cmd, int value) {
+    return cmd->count("--resolution") ? std::optional<int>(value) : std::nullopt;
+  };
+  if (*run_cmd) return run(scene_file, given(run_cmd, resolution), output, quiet);
+  return check(check_files, given(check_cmd, check_resolution));
+}

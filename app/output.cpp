@@ -1,0 +1,268 @@
+// The iksph app's output files (VTU/PVD, CSV, JSON) and its progress bar.
+#include "output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <toml++/toml.h>
+#include <unistd.h>
+
+#include "iksph/fracture/principal.hpp"
+#include "iksph/io/csv.hpp"
+#include "iksph/version.hpp"
+
+namespace iksph_app {
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << std::setprecision(std::numeric_limits<double>::max_digits10) << v;
+  return s.str();
+}
+
+const char* event_name(iksph::event_kind k) {
+  switch (k) {
+    case iksph::event_kind::tensile_failure:
+      return "tensile";
+    case iksph::event_kind::shear_failure:
+      return "shear";
+    case iksph::event_kind::wetted:
+      return "wetted";
+  }
+  return "unknown";
+}
+
+toml::table load_table(const std::optional<iksph::characteristic_load<double>>& l) {
+  toml::table t;
+  t.insert("reached", l.has_value());
+  if (l) {
+    t.insert("pressure_Pa", l->pressure);
+    t.insert("step", static_cast<std::int64_t>(l->step));
+  }
+  return t;
+}
+
+}  // namespace
+
+double max_principal(double sxx, double sxy, double syy, double szz) {
+  Eigen::Matrix2d s;
+  s << sxx, sxy, sxy, syy;
+  return iksph::principal_stresses<double, 2>(s, szz)[0];
+}
+
+run_writer::run_writer(const scene_spec& scene, std::filesystem::path dir)
+    : scene_(scene), dir_(std::move(dir)) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec || !std::filesystem::is_directory(dir_))
+    throw std::runtime_error("cannot create the results folder '" + dir_.string() +
+                             "': " + (ec ? ec.message() : "not a directory"));
+}
+
+void run_writer::write_frame(const particle_frame& f) {
+  const std::size_t n = f.size();
+  std::vector<double> pts(3 * n);
+  std::vector<float> vel(3 * n), stress(9 * n), s1(n), pressure(n);
+  std::vector<std::uint8_t> damage(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pts[3 * i] = f.x[i];
+    pts[3 * i + 1] = f.y[i];
+    pts[3 * i + 2] = 0;
+    vel[3 * i] = float(f.vx[i]);
+    vel[3 * i + 1] = float(f.vy[i]);
+    vel[3 * i + 2] = 0;
+    const float t[9] = {
+        float(f.sxx[i]), float(f.sxy[i]), 0, float(f.sxy[i]), float(f.syy[i]), 0, 0, 0,
+        float(f.szz[i])};
+    std::copy(t, t + 9, stress.begin() + std::ptrdiff_t(9 * i));
+    s1[i] = float(max_principal(f.sxx[i], f.sxy[i], f.syy[i], f.szz[i]));
+    damage[i] = f.state[i] != 0;
+    pressure[i] = float(f.state[i] == 2 ? f.water_pressure : f.p[i]);
+  }
+  std::vector<vtu::data_array> arrays;
+  arrays.push_back(vtu::make_array("velocity", "Float32", 3, vel));
+  arrays.push_back(vtu::make_array("stress", "Float32", 9, stress));
+  arrays.push_back(vtu::make_array("max_principal_stress", "Float32", 1, s1));
+  arrays.push_back(vtu::make_array("damage", "UInt8", 1, damage));
+  arrays.push_back(vtu::make_array("state", "UInt8", 1, f.state));
+  arrays.push_back(vtu::make_array("pressure", "Float32", 1, pressure));
+  char name[64];
+  std::snprintf(name, sizeof name, "particles_%09zu.vtu", f.step);
+  iksph::io::write_file_atomic(dir_ / name, vtu::unstructured_grid(pts, arrays));
+  pvd_.add(f.time, name);
+  pvd_.write(dir_ / files::pvd);
+}
+
+void run_writer::write_particles_csv(const particle_frame& f) const {
+  std::ostringstream s;
+  s << std::setprecision(9);
+  s << "x_m,y_m,state,max_principal_stress_Pa,pressure_Pa\n";
+  for (std::size_t i = 0; i < f.size(); ++i)
+    s << f.x[i] << ',' << f.y[i] << ',' << int(f.state[i]) << ','
+      << max_principal(f.sxx[i], f.sxy[i], f.syy[i], f.szz[i]) << ','
+      << (f.state[i] == 2 ? f.water_pressure : f.p[i]) << '\n';
+  iksph::io::write_file_atomic(dir_ / files::particles_csv, s.str());
+}
+
+void run_writer::write_history(const std::vector<history_row>& rows) const {
+  iksph::io::csv_table t({"step", "time_s", "water_pressure_Pa", "damaged", "water", "events",
+                          "kinetic_energy_J_per_m"});
+  for (const auto& r : rows)
+    t.add_row({double(r.step), r.time, r.water_pressure, double(r.damaged), double(r.water),
+               double(r.events), r.kinetic_energy});
+  t.write(dir_ / files::history);
+}
+
+void run_writer::write_events(const std::vector<event_type>& events) const {
+  std::ostringstream s;
+  s << "step,time_s,water_pressure_Pa,particle,x_m,y_m,kind\n";
+  for (const auto& e : events)
+    s << e.step << ',' << number(e.time) << ',' << number(e.pressure) << ',' << e.particle << ','
+      << number(e.position[0]) << ',' << number(e.position[1]) << ',' << event_name(e.kind) << '\n';
+  iksph::io::write_file_atomic(dir_ / files::events, s.str());
+}
+
+void run_writer::write_loads(const report_type& r) const {
+  std::ostringstream s;
+  s << "load,reached,water_pressure_Pa,step\n";
+  auto row = [&](const char* name, const auto& l) {
+    s << name << ',' << (l ? 1 : 0) << ',' << (l ? number(l->pressure) : "") << ','
+      << (l ? std::to_string(l->step) : "") << '\n';
+  };
+  row("hf_initiation", r.hf_initiation);
+  row("approaching", r.approaching);
+  row("nf_initiation", r.nf_initiation);
+  iksph::io::write_file_atomic(dir_ / files::loads, s.str());
+}
+
+void run_writer::write_summary(const run_summary& r) const {
+  const scene_spec& s = scene_;
+  toml::table scene{{"name", s.name},
+                    {"file", s.file.string()},
+                    {"description", s.description},
+                    {"series", s.series},
+                    {"series_variable", s.series_variable},
+                    {"series_value", s.series_value},
+                    {"resolution", s.resolution},
+                    {"file_resolution", s.file_resolution},
+                    {"dx_m", s.dx()},
+                    {"sigma_x_Pa", s.sigma_x},
+                    {"sigma_y_Pa", s.sigma_y},
+                    {"rate", s.rate},
+                    {"rate_unit", to_string(s.rate_unit)},
+                    {"balance_steps", static_cast<std::int64_t>(s.balance_steps)}};
+  toml::table config{{"kernel", to_string(s.kernel)},
+                     {"smoothing_h_over_dx", s.smoothing},
+                     {"criterion", to_string(s.criterion)},
+                     {"pair_rule", to_string(s.pair_rule)},
+                     {"shield_radius_h", s.shield_radius},
+                     {"eos", "mie_grueneisen"},
+                     {"viscosity_alpha", s.viscosity_alpha},
+                     {"viscosity_beta", s.viscosity_beta},
+                     {"artificial_stress_epsilon", s.artificial_stress},
+                     {"artificial_stress_exponent", s.artificial_stress_exponent},
+                     {"damping_per_s", s.damping},
+                     {"cfl", s.cfl},
+                     {"search_radius_dx", s.search_radius},
+                     {"discrimination_radius_dx", s.discrimination_radius},
+                     {"initial_stress", s.initial_stress}};
+  toml::table loads{{"hf_initiation", load_table(r.report.hf_initiation)},
+                    {"approaching", load_table(r.report.approaching)},
+                    {"nf_initiation", load_table(r.report.nf_initiation)}};
+  toml::table modes{{"dilation", r.report.dilation}, {"activation", r.report.activation},
+                    {"offset", r.report.offset},     {"crossing", r.report.crossing},
+                    {"arrest", r.report.arrest},     {"branching", r.report.branching}};
+  const double ps = double(r.particles) * double(r.steps);
+  toml::table root{{"library_version", IKSPH_VERSION_STRING},
+                   {"scene", std::move(scene)},
+                   {"configuration", std::move(config)},
+                   {"particles", static_cast<std::int64_t>(r.particles)},
+                   {"boundary_particles", static_cast<std::int64_t>(r.boundary_particles)},
+                   {"steps", static_cast<std::int64_t>(r.steps)},
+                   {"events", static_cast<std::int64_t>(r.events)},
+                   {"simulated_time_s", r.simulated_time},
+                   {"final_water_pressure_Pa", r.final_pressure},
+                   {"stop_reason", r.stop_reason},
+                   {"run_time_s", r.seconds},
+                   {"threads", r.threads},
+                   {"cpu_time_s", r.cpu_seconds},
+                   {"ns_per_particle_step", ps > 0 ? 1e9 * r.seconds / ps : 0.0},
+                   {"characteristic_loads", std::move(loads)},
+                   {"interaction_modes", std::move(modes)}};
+  std::ostringstream out;
+  out << toml::json_formatter{root} << '\n';
+  iksph::io::write_file_atomic(dir_ / files::summary, out.str());
+}
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long t = std::lround(seconds);
+  char b[32];
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60)
+    std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%lds", t);
+  return b;
+}
+
+progress::progress(std::string label, std::size_t total_steps, bool quiet, bool eta_is_bound)
+    : label_(std::move(label)),
+      total_(std::max<std::size_t>(total_steps, 1)),
+      quiet_(quiet),
+      tty_(isatty(fileno(stderr)) != 0 && !std::getenv("CI") &&
+           !(std::getenv("TERM") && std::string(std::getenv("TERM")) == "dumb")),
+      eta_word_(eta_is_bound ? "ETA <=" : "ETA"),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+void progress::update(std::size_t step, double water_pressure, std::size_t events) {
+  if (quiet_) return;
+  const auto now = std::chrono::steady_clock::now();
+  const double frac = std::min(1.0, double(step) / double(total_));
+  const int decile = static_cast<int>(frac * 10);
+  const double since = std::chrono::duration<double>(now - last_).count();
+  if (!force_ && (tty_ ? since < 0.2 : (decile == last_decile_ && since < 60))) return;
+  last_ = now;
+  last_decile_ = decile;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  // No estimate from the first second (start-up and the first neighbour lists dominate it).
+  const std::string eta =
+      frac > 0 && elapsed >= 1 ? format_duration(elapsed * (1 - frac) / frac) : "?";
+  char text[256];
+  if (tty_) {
+    const int width = 28, filled = static_cast<int>(frac * width);
+    std::string bar(std::size_t(filled), '#');
+    bar.resize(width, '.');
+    std::snprintf(text, sizeof text,
+                  "\r%s [%s] %3.0f%% step %zu/%zu p_l %.2f MPa, %zu events, %s, %s %s ",
+                  label_.c_str(), bar.c_str(), 100 * frac, step, total_, water_pressure / 1e6,
+                  events, format_duration(elapsed).c_str(), eta_word_, eta.c_str());
+    drawn_ = true;
+  } else {
+    std::snprintf(text, sizeof text,
+                  "%s: %3.0f%% step %zu/%zu p_l %.2f MPa, %zu events, %s elapsed, %s %s\n",
+                  label_.c_str(), 100 * frac, step, total_, water_pressure / 1e6, events,
+                  format_duration(elapsed).c_str(), eta_word_, eta.c_str());
+  }
+  std::fputs(text, stderr);
+  std::fflush(stderr);
+}
+
+void progress::finish(std::size_t step, double water_pressure, std::size_t events) {
+  if (quiet_) return;
+  force_ = true;
+  update(step, water_pressure, events);
+  force_ = false;
+  if (drawn_) std::fputc('\n', stderr);
+  drawn_ = false;
+}
+
+}  // namespace iksph_app

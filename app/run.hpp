@@ -1,0 +1,212 @@
+// Building a scene's particles and policies, and running it: the template behind run_scene.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <ctime>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+#include "iksph/core/material.hpp"
+#include "iksph/core/stepper.hpp"
+#include "iksph/fracture/characteristic_loads.hpp"
+#include "iksph/io/csv.hpp"
+#include "iksph/scene/block.hpp"
+#include "iksph/scene/fracture_network.hpp"
+
+#include "config.hpp"
+#include "output.hpp"
+#include "scene.hpp"
+
+namespace iksph_app {
+
+namespace detail {
+
+template <class Stepper>
+particle_frame make_frame(const Stepper& s) {
+  const auto& ps = s.particles();
+  particle_frame f;
+  f.step = s.step_count();
+  f.time = s.time();
+  f.water_pressure = s.water_pressure();
+  const std::size_t n = ps.n_real;
+  for (auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.sxx, &f.sxy, &f.syy, &f.szz, &f.p}) v->resize(n);
+  f.state.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto sig = ps.stress(i);
+    f.x[i] = ps.x[i][0];
+    f.y[i] = ps.x[i][1];
+    f.vx[i] = ps.v[i][0];
+    f.vy[i] = ps.v[i][1];
+    f.sxx[i] = sig(0, 0);
+    f.sxy[i] = sig(0, 1);
+    f.syy[i] = sig(1, 1);
+    f.szz[i] = ps.stress_zz(i);
+    f.p[i] = ps.p[i];
+    f.state[i] = ps.state[i];
+  }
+  return f;
+}
+
+template <class Stepper>
+history_row make_history(const Stepper& s) {
+  const auto& ps = s.particles();
+  history_row r;
+  r.step = s.step_count();
+  r.time = s.time();
+  r.water_pressure = s.water_pressure();
+  r.kinetic_energy = s.kinetic_energy();
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    r.damaged += ps.state[i] == 1;
+    r.water += ps.state[i] == 2;
+  }
+  r.events = s.events().size();
+  return r;
+}
+
+}  // namespace detail
+
+template <class Config>
+run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
+  using st = iksph::stepper<Config>;
+  using vec = iksph::vector_t<double, 2>;
+  const double pi = 3.14159265358979323846;
+  const auto mat = iksph::elastic_material<>::from_young(sc.young, sc.poisson, sc.density);
+  const double dx = sc.dx(), h = sc.smoothing * dx;
+  auto blk = iksph::scene::make_block<2>(
+      {vec(sc.lower[0], sc.lower[1]), vec(sc.upper[0], sc.upper[1])}, dx, sc.density);
+  iksph::scene::fracture_network<> net;
+  for (const auto& w : sc.wells) net.wells.push_back({vec(w.centre[0], w.centre[1]), w.radius});
+  for (const auto& f : sc.fractures)
+    (f.kind == fracture_kind::hydraulic ? net.hydraulic : net.natural)
+        .push_back({vec(f.from[0], f.from[1]), vec(f.to[0], f.to[1])});
+  const auto marks =
+      iksph::scene::mark_domain(blk.particles, net, sc.search_radius * dx, 0.25 * dx);
+  const std::vector<vec> x0(blk.particles.x.begin(),
+                            blk.particles.x.begin() + std::ptrdiff_t(blk.particles.n_real));
+  iksph::tensor_t<double, 2> far;
+  far << -sc.sigma_x, 0, 0, -sc.sigma_y;
+  const typename Config::kernel kernel(h);
+  const int layers = static_cast<int>(std::ceil(kernel.support() / dx - 1e-9));
+  auto layer =
+      iksph::scene::add_stress_layer(blk, iksph::scene::all_sides, layers, far, sc.ramp_steps);
+  const typename Config::eos eos(
+      {sc.density, mat.bulk_modulus(), sc.hugoniot_b, sc.hugoniot_c, sc.gruneisen});
+  if (sc.initial_stress)
+    iksph::scene::set_uniform_stress(blk.particles, eos, far,
+                                     -sc.poisson * (sc.sigma_x + sc.sigma_y));
+  typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
+                            typename Config::integrator(sc.cfl, sc.damping)};
+  pol.boundary = layer;
+  if constexpr (std::is_same_v<typename Config::fracture, iksph::rankine<>>)
+    pol.fracture = iksph::rankine<>(sc.tensile_strength);
+  else
+    pol.fracture = typename Config::fracture(sc.cohesion, sc.friction_angle_deg * pi / 180,
+                                             sc.tensile_strength);
+  if constexpr (std::is_same_v<typename Config::pair_rule, iksph::shielded_pair_rule<>>)
+    pol.pair_rule = iksph::shielded_pair_rule<>(sc.shield_radius);
+  if constexpr (std::is_same_v<typename Config::pair_rule,
+                               iksph::extrapolated_pair_rule<double, true>>)
+    pol.pair_rule = iksph::extrapolated_pair_rule<double, true>(sc.shield_radius);
+  pol.viscosity.alpha = sc.viscosity_alpha;
+  pol.viscosity.beta = sc.viscosity_beta;
+  pol.viscosity.eta2 = sc.viscosity_eta2;
+  pol.artificial_stress = switchable_artificial_stress(
+      sc.artificial_stress, sc.artificial_stress_exponent, 1 / sc.smoothing);
+  auto& sch = pol.fluid_loading.schedule;
+  sch.balance_steps = sc.balance_steps;
+  sch.rate = sc.rate;
+  sch.rate_unit = sc.rate_unit == rate_unit_choice::pascal_per_step
+                      ? iksph::loading_schedule<>::unit::pascal_per_step
+                      : iksph::loading_schedule<>::unit::pascal_per_second;
+  sch.initial_pressure = sc.initial_pressure;
+  sch.max_pressure = sc.max_pressure;
+  typename st::options_type so;
+  so.skin_factor = sc.skin;
+  so.discrimination_factor = sc.discrimination_radius;
+
+  run_outcome out;
+  out.summary.particles = blk.particles.n_real;
+  out.summary.boundary_particles = blk.particles.boundary_count();
+  st s(std::move(blk.particles), pol, so);
+  if (opt.check_only) return out;
+
+  run_writer writer(sc, opt.output);
+  out.directory = writer.directory();
+  {  // the scene as read, for the record
+    std::ifstream in(sc.file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    iksph::io::write_file_atomic(writer.directory() / "scene.toml", text);
+  }
+  progress bar(sc.name, sc.max_steps, opt.quiet, sc.stop_at_nf_initiation);
+  std::vector<history_row> history{detail::make_history(s)};
+  if (sc.vtu) writer.write_frame(detail::make_frame(s));
+  std::size_t last_frame = 0, analysed_events = 0, stop_at = sc.max_steps;
+  std::string reason = "max_steps";
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
+  while (s.step_count() < stop_at) {
+    s.step();
+    const std::size_t n = s.step_count();
+    if (n % sc.history_every == 0) {
+      history.push_back(detail::make_history(s));
+      if (!std::isfinite(history.back().kinetic_energy)) {
+        reason = "diverged";
+        out.diverged = true;
+        break;
+      }
+    }
+    if (sc.vtu && sc.vtu_every && n % sc.vtu_every == 0) {
+      writer.write_frame(detail::make_frame(s));
+      last_frame = n;
+      // Long runs: the history and the event log so far, next to each frame.
+      writer.write_history(history);
+      writer.write_events(s.events());
+    }
+    if (sc.stop_at_nf_initiation && stop_at == sc.max_steps && n % 50 == 0 &&
+        s.events().size() != analysed_events) {
+      analysed_events = s.events().size();
+      if (const auto nf =
+              iksph::analyse_interaction(s.events(), marks, net, x0, dx).nf_initiation) {
+        stop_at = std::min(sc.max_steps, std::max(n, nf->step + sc.steps_after_nf_initiation));
+        reason = "nf_initiation";
+      }
+    }
+    bar.update(n, s.water_pressure(), s.events().size());
+  }
+  bar.finish(s.step_count(), s.water_pressure(), s.events().size());
+  const std::clock_t c1 = std::clock();
+  auto& sum = out.summary;
+  sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.cpu_seconds = double(c1 - c0) / CLOCKS_PER_SEC;
+  sum.steps = s.step_count();
+  sum.events = s.events().size();
+  sum.simulated_time = s.time();
+  sum.final_pressure = s.water_pressure();
+  sum.stop_reason = reason;
+#if defined(_OPENMP)
+  sum.threads = omp_get_max_threads();
+#endif
+  sum.report = iksph::analyse_interaction(s.events(), marks, net, x0, dx);
+  if (history.back().step != sum.steps) history.push_back(detail::make_history(s));
+  const particle_frame last = detail::make_frame(s);
+  if (sc.vtu && last_frame != sum.steps) writer.write_frame(last);
+  if (sc.particles_csv) writer.write_particles_csv(last);
+  writer.write_history(history);
+  writer.write_events(s.events());
+  writer.write_loads(sum.report);
+  writer.write_summary(sum);
+  return out;
+}
+
+}  // namespace iksph_app

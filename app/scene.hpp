@@ -1,0 +1,135 @@
+// The iksph app's scene: every field of a scene file (docs/scene-format.md), read and validated.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace iksph_app {
+
+/// A scene file that cannot be used: the message reads
+/// "<file>:<line>: field '<table.key>': <what is wrong>; allowed: <range>".
+class scene_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Smoothing kernel (compile-time policy, one of the app's built configurations).
+enum class kernel_choice { cubic_spline, wendland_c2 };
+/// Fracture criterion.
+enum class criterion_choice { mohr_coulomb, rankine };
+/// Pair rule (paper: dD_ij = xi_i dW_ij; shielded: three-point shielding; moving: moving ghosts
+/// with shielding, iksph::extrapolated_pair_rule<double, true>).
+enum class pair_rule_choice { paper, shielded, moving };
+/// Unit of the loading rate.
+enum class rate_unit_choice { pascal_per_step, pascal_per_second };
+/// Kind of a fracture: hydraulic ones hold water at set-up, natural ones are dry.
+enum class fracture_kind { hydraulic, natural };
+
+/// A 2D point, m.
+using point = std::array<double, 2>;
+
+/// A well: a circle of water particles, m.
+struct well_spec {
+  point centre{};
+  double radius = 0;
+  int line = 0;  ///< line of the [[wells]] entry in the scene file
+};
+
+/// A straight fracture between two end points, m.
+struct fracture_spec {
+  fracture_kind kind = fracture_kind::natural;
+  point from{}, to{};
+  int line = 0;  ///< line of the [[fractures]] entry in the scene file
+};
+
+/// One scene, in SI units, after validation (all defaults filled in). Step counts and the
+/// Pa/step rate are those of `resolution`; `apply_resolution` rescales them.
+struct scene_spec {
+  std::filesystem::path file;  ///< the scene file it was read from
+  // [scene]
+  std::string name, description;
+  std::string series;           ///< e.g. "A" (optional): groups runs into a chart
+  std::string series_variable;  ///< label of the series' abscissa, e.g. "sigma_y (MPa)"
+  double series_value = 0;      ///< this scene's abscissa value
+  // [domain]
+  point lower{-0.5, -0.5}, upper{0.5, 0.5};
+  int resolution = 0;       ///< particles along x (dx = width / resolution)
+  int file_resolution = 0;  ///< resolution written in the file
+  int resolution_line = 1;  ///< its line in the file
+  double smoothing = 1.3;   ///< h / dx
+  // [material]
+  double density = 2600, young = 0, poisson = 0;
+  double cohesion = 0, friction_angle_deg = 0, tensile_strength = 0;
+  double gruneisen = 0, hugoniot_b = 0, hugoniot_c = 0;
+  // [method]
+  kernel_choice kernel = kernel_choice::cubic_spline;
+  criterion_choice criterion = criterion_choice::mohr_coulomb;
+  pair_rule_choice pair_rule = pair_rule_choice::paper;
+  double shield_radius = 0.45;  ///< h (shielded pair rule)
+  double viscosity_alpha = 1, viscosity_beta = 1, viscosity_eta2 = 0.01;
+  double artificial_stress = 0;  ///< epsilon; 0 = off
+  int artificial_stress_exponent = 4;
+  double damping = 0;  ///< 1/s
+  double cfl = 0.3;
+  double search_radius = 0.6;          ///< dx
+  double discrimination_radius = 2.0;  ///< dx
+  double skin = 0.3;                   ///< h
+  // [confining]
+  double sigma_x = 0, sigma_y = 0;  ///< Pa, compression positive
+  bool initial_stress = true;
+  std::size_t ramp_steps = 0;
+  // [[wells]], [[fractures]]
+  std::vector<well_spec> wells;
+  std::vector<fracture_spec> fractures;
+  // [loading]
+  std::size_t balance_steps = 3000;
+  double rate = 0;
+  rate_unit_choice rate_unit = rate_unit_choice::pascal_per_step;
+  double initial_pressure = 0, max_pressure = 1e12;
+  // [run]
+  std::size_t max_steps = 0;
+  bool stop_at_nf_initiation = true;
+  std::size_t steps_after_nf_initiation = 200;
+  // [output]
+  std::string directory;  ///< empty: results/<name>
+  std::size_t vtu_every = 0;
+  std::size_t history_every = 100;
+  bool vtu = true;
+  bool particles_csv = true;
+
+  [[nodiscard]] double width() const { return upper[0] - lower[0]; }
+  [[nodiscard]] double height() const { return upper[1] - lower[1]; }
+  [[nodiscard]] double dx() const { return width() / resolution; }
+  /// N / N_file: the factor applied to every step count by apply_resolution.
+  [[nodiscard]] double step_scale() const { return double(resolution) / file_resolution; }
+};
+
+/// Reads and validates a scene file. Throws scene_error (file, line, field, allowed range) on a
+/// missing or unreadable file, a TOML syntax error, an unknown key, a wrong type, a value out of
+/// range, or an inconsistent geometry.
+scene_spec read_scene(const std::filesystem::path& file);
+
+/// Runs the scene at `resolution` particles along x instead of the file's, keeping the physical
+/// loading: every step count (balance, ramp, max, after NF initiation, output cadences) is
+/// multiplied by N / N_file (the CFL step scales with dx) and a Pa/step rate by N_file / N
+/// (a Pa/s rate is unchanged). Re-validates the geometry at the new spacing.
+void apply_resolution(scene_spec& s, int resolution);
+
+/// Checks the geometry at the scene's spacing (domain a whole number of dx, wells and fractures
+/// inside the particle region, no fracture overlapping a well, no natural fracture touching water
+/// at set-up). Throws scene_error. Called by read_scene and apply_resolution.
+void validate_geometry(const scene_spec& s);
+
+/// Names used in files and messages.
+const char* to_string(kernel_choice k);
+const char* to_string(criterion_choice c);
+const char* to_string(pair_rule_choice p);
+const char* to_string(rate_unit_choice u);
+const char* to_string(fracture_kind k);
+
+}  // namespace iksph_app

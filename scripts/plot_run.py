@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""Pictures of iksph app runs (matplotlib; Debian: python3-matplotlib, python3-numpy).
+
+Per results folder (written by `iksph run`), into that folder:
+  crack_pattern.png         solid, damaged and water particles in distinct colours
+                            (as the paper's Figs. 8, 10, 12);
+  max_principal_stress.png  the maximum principal stress field (tension positive, MPa);
+  pressure_history.png      water pressure against step, with the characteristic loads.
+Per series (e.g. A1-A4), with --chart FILE: the characteristic loads (HF initiation,
+approaching, NF initiation) against the series variable (as the paper's Figs. 9, 11, 13),
+read from each folder's summary.json (scene.series_value, scene.series_variable).
+
+    python3 scripts/plot_run.py results/B2
+    python3 scripts/plot_run.py --chart results/series_A.png results/A1 results/A2 results/A3 results/A4
+
+Every picture is written to a temporary name, then renamed.
+"""
+import argparse
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.colors as mcolors  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+STATE_COLOURS = ["#c8b89a", "#d62728", "#1f5fbf"]  # solid (rock), damaged, water
+STATE_NAMES = ["solid", "damaged", "water"]
+LOADS = [("hf_initiation", "HF initiation", "o-"), ("approaching", "approaching", "s-"),
+         ("nf_initiation", "NF initiation", "^-")]
+
+
+def save(fig, path):
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=150)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path
+
+
+def read_summary(folder):
+    with open(os.path.join(folder, "summary.json")) as f:
+        return json.load(f)
+
+
+def read_csv(path):
+    return np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding="utf-8")
+
+
+def marker_size(ax, fig, dx, width):
+    """Scatter size (points^2) that makes a square marker about one particle spacing wide."""
+    ax_width_in = fig.get_size_inches()[0] * ax.get_position().width
+    side_pt = 72.0 * ax_width_in * dx / width
+    return max(side_pt ** 2, 0.05)
+
+
+def particle_axes(summary, title):
+    fig, ax = plt.subplots(figsize=(7.0, 6.0))
+    fig.subplots_adjust(left=0.1, right=0.78, bottom=0.1, top=0.9)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    sc = summary["scene"]
+    ax.set_title(f"{sc['name']}: {title}\n{sc['description']}", fontsize=9)
+    return fig, ax
+
+
+def plot_run(folder):
+    summary = read_summary(folder)
+    sc = summary["scene"]
+    parts = read_csv(os.path.join(folder, "particles_final.csv"))
+    x, y, state = parts["x_m"], parts["y_m"], parts["state"].astype(int)
+    width = float(np.ptp(x)) + sc["dx_m"]
+    written = []
+
+    fig, ax = particle_axes(summary, f"crack pattern at step {summary['steps']}, "
+                                     f"p_l = {summary['final_water_pressure_Pa'] / 1e6:.2f} MPa")
+    s = marker_size(ax, fig, sc["dx_m"], width)
+    for k in range(3):
+        m = state == k
+        ax.scatter(x[m], y[m], s=s, marker="s", c=STATE_COLOURS[k], linewidths=0,
+                   label=f"{STATE_NAMES[k]} ({int(m.sum())})")
+    ax.legend(loc="upper right", fontsize=8, markerscale=max(1.0, 6 / np.sqrt(s)))
+    written.append(save(fig, os.path.join(folder, "crack_pattern.png")))
+
+    s1 = parts["max_principal_stress_Pa"] / 1e6
+    fig, ax = particle_axes(summary, "maximum principal stress s1 (tension positive, with sigma_zz)")
+    solid = state == 0
+    lo, hi = (np.percentile(s1[solid], [0.5, 99.5]) if solid.any() else (-1.0, 1.0))
+    if hi - lo < 1e-9:
+        lo, hi = lo - 0.5, hi + 0.5
+    # Diverging about zero when the field holds tension and compression, else a plain range.
+    norm = (mcolors.TwoSlopeNorm(vmin=lo, vcenter=0.0, vmax=hi) if lo < 0 < hi
+            else mcolors.Normalize(vmin=lo, vmax=hi))
+    ax.scatter(x[~solid], y[~solid], s=s, marker="s", c="#808080", linewidths=0,
+               label="damaged or water")
+    art = ax.scatter(x[solid], y[solid], s=s, marker="s", c=s1[solid], cmap="RdBu_r", norm=norm,
+                     linewidths=0)
+    cax = fig.add_axes([0.81, 0.1, 0.025, 0.8])
+    fig.colorbar(art, cax=cax, extend="both").set_label("s1 (MPa)", labelpad=2)
+    if (~solid).any():
+        ax.legend(loc="upper right", fontsize=8)
+    written.append(save(fig, os.path.join(folder, "max_principal_stress.png")))
+
+    hist = read_csv(os.path.join(folder, "pressure_history.csv"))
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    ax.plot(hist["step"], hist["water_pressure_Pa"] / 1e6, "k-", lw=1, label="water pressure")
+    for key, name, style in LOADS:
+        load = summary["characteristic_loads"][key]
+        if load["reached"]:
+            ax.plot([load["step"]], [load["pressure_Pa"] / 1e6], style[0], label=name)
+    ax.set_xlabel("step")
+    ax.set_ylabel("p_l (MPa)")
+    ax.set_title(f"{sc['name']}: water pressure and characteristic loads", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    written.append(save(fig, os.path.join(folder, "pressure_history.png")))
+    return written
+
+
+def plot_chart(path, folders):
+    rows = []
+    for folder in folders:
+        summary = read_summary(folder)
+        sc = summary["scene"]
+        rows.append((sc["series_value"], sc, summary["characteristic_loads"]))
+    rows.sort(key=lambda r: r[0])
+    series = {r[1]["series"] for r in rows}
+    variable = {r[1]["series_variable"] for r in rows}
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    xs = [r[0] for r in rows]
+    for key, name, style in LOADS:
+        ys = [r[2][key]["pressure_Pa"] / 1e6 if r[2][key]["reached"] else np.nan for r in rows]
+        ax.plot(xs, ys, style, label=name)
+    for xv, sc, _ in rows:
+        ax.annotate(sc["name"], (xv, ax.get_ylim()[0]), textcoords="offset points",
+                    xytext=(0, 4), ha="center", fontsize=7)
+    ax.set_xlabel(", ".join(sorted(variable)) or "series value")
+    ax.set_ylabel("water pressure (MPa)")
+    ax.set_title("characteristic loads, series " + ", ".join(sorted(s or "?" for s in series)),
+                 fontsize=9)
+    ax.set_xticks(xs)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return save(fig, path)
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("folders", nargs="+", help="results folders written by `iksph run`")
+    p.add_argument("--chart", metavar="FILE.png",
+                   help="also draw the characteristic-load chart of these folders (a series)")
+    args = p.parse_args(argv)
+    for folder in args.folders:
+        if not os.path.isfile(os.path.join(folder, "summary.json")):
+            p.error(f"{folder}: no summary.json (not a finished `iksph run` results folder)")
+    for folder in args.folders:
+        for path in plot_run(folder):
+            print(path)
+    if args.chart:
+        print(plot_chart(args.chart, args.folders))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

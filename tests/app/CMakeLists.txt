@@ -1,0 +1,128 @@
+# Tests of the iksph app (label "app"):
+#   app/check/<dir>/<scene>  `iksph check` passes on every shipped scene (scenes/**/*.toml);
+#   app/bad/<name>           each bad scene in bad/*.toml (first line "# expect: <text>") and the
+#                            generated ones (missing, zero-byte file) stops with exit status 1, an
+#                            error containing <text>, and writes nothing;
+#   app/resolution_scaling   --resolution rescales the Pa/step rate (B2 at 100: 600 Pa/step);
+#   app/run_quick            runs scenes/examples/quick.toml into the build folder;
+#   app/run_options          runs scenes/examples/options.toml (the non-default configurations);
+#   app/vtk_reader           reads its PVD/VTU with VTK's own XML reader (python3-vtk9);
+#   app/plot                 scripts/plot_run.py draws its pictures (python3-matplotlib).
+if(NOT TARGET iksph_app)
+  message(STATUS "iksph app tests: skipped (the app is not built)")
+  return()
+endif()
+
+get_filename_component(_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+set(_env "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# --- Every shipped scene passes `iksph check` ---------------------------------------------------
+file(GLOB_RECURSE _scenes CONFIGURE_DEPENDS RELATIVE "${_root}/scenes" "${_root}/scenes/*.toml")
+list(SORT _scenes)
+foreach(_scene IN LISTS _scenes)
+  string(REGEX REPLACE "\\.toml$" "" _name "${_scene}")
+  if(_name STREQUAL "examples/options" AND NOT IKSPH_APP_ALL_CONFIGURATIONS)
+    continue()  # needs the configurations that IKSPH_APP_ALL_CONFIGURATIONS=OFF leaves out
+  endif()
+  add_test(NAME app/check/${_name} COMMAND iksph_app check "${_root}/scenes/${_scene}")
+  set_tests_properties(app/check/${_name} PROPERTIES LABELS app ENVIRONMENT "${_env}")
+endforeach()
+
+# --- Bad scenes: a clear error, exit status 1, nothing written ----------------------------------
+set(_bad_dir "${CMAKE_CURRENT_BINARY_DIR}/bad")
+file(MAKE_DIRECTORY "${_bad_dir}")
+file(GLOB _bad CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bad/*.toml")
+list(SORT _bad)
+function(iksph_app_bad_test name scene expect)
+  string(REPLACE ";" "|" _args "${ARGN}")  # '|'-separated: a ;-list would split here
+  add_test(NAME app/bad/${name}
+    COMMAND "${CMAKE_COMMAND}" "-DAPP=$<TARGET_FILE:iksph_app>" "-DSCENE=${scene}"
+            "-DEXPECT=${expect}" "-DWORK=${_bad_dir}/${name}" "-DARGS=${_args}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/run_bad_scene.cmake")
+  set_tests_properties(app/bad/${name} PROPERTIES LABELS app ENVIRONMENT "${_env}")
+endfunction()
+foreach(_file IN LISTS _bad)
+  get_filename_component(_name "${_file}" NAME_WE)
+  file(STRINGS "${_file}" _first LIMIT_COUNT 1)
+  if(NOT _first MATCHES "^# expect: (.+)$")
+    message(FATAL_ERROR "${_file}: the first line must read '# expect: <error text>'")
+  endif()
+  iksph_app_bad_test(${_name} "${_file}" "${CMAKE_MATCH_1}")
+endforeach()
+iksph_app_bad_test(missing_file "${_bad_dir}/does_not_exist.toml" "no such file")
+# A zero-byte file cannot carry an "# expect:" line: run_bad_scene.cmake creates it (GENERATE).
+iksph_app_bad_test(zero_byte_file "GENERATE_EMPTY" "the scene file is empty")
+# --resolution out of range, and one at which the well holds no particle.
+iksph_app_bad_test(resolution_out_of_range "${_root}/scenes/examples/quick.toml"
+                   "--resolution: value 2 is out of range" --resolution 2)
+iksph_app_bad_test(resolution_too_coarse_for_well "${_root}/scenes/examples/quick.toml"
+                   "field 'wells[0].radius'" --resolution 10)
+
+# --- --resolution keeps the physical loading: B2 at 100 instead of 300 -> 600 Pa/step ----------
+add_test(NAME app/resolution_scaling
+  COMMAND iksph_app check "${_root}/scenes/paper/B2.toml" --resolution 100)
+set_tests_properties(app/resolution_scaling PROPERTIES LABELS app ENVIRONMENT "${_env}"
+  PASS_REGULAR_EXPRESSION "B2: 100 x 100 particles = 10000 \\+ [0-9]+ boundary.* 600 Pa/step")
+
+# --- A short run, read back by VTK and plotted ---------------------------------------------------
+set(_quick "${CMAKE_CURRENT_BINARY_DIR}/quick")
+add_test(NAME app/run_quick
+  COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
+          $<TARGET_FILE:iksph_app> run "${_root}/scenes/examples/quick.toml" --output "${_quick}")
+set_tests_properties(app/run_quick PROPERTIES LABELS app FIXTURES_SETUP iksph_app_quick
+  PASS_REGULAR_EXPRESSION "quick: [0-9]+ steps")
+
+# The non-default configurations (Wendland C2, Rankine, shielded rule, artificial stress,
+# damping, Pa/s) run through.
+if(IKSPH_APP_ALL_CONFIGURATIONS)
+  add_test(NAME app/run_options
+    COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
+            $<TARGET_FILE:iksph_app> run "${_root}/scenes/examples/options.toml" --quiet
+            --output "${CMAKE_CURRENT_BINARY_DIR}/options")
+  set_tests_properties(app/run_options PROPERTIES LABELS app
+    PASS_REGULAR_EXPRESSION "options: 400 steps")
+endif()
+
+# An interpreter with VTK (python3-vtk9) and one with matplotlib: Debian's /usr/bin/python3 has
+# them even where another python3 (e.g. pyenv) comes first on PATH.
+function(iksph_app_find_python out module)
+  set(_candidates "")
+  if(DEFINED Python3_EXECUTABLE)
+    list(APPEND _candidates "${Python3_EXECUTABLE}")
+  endif()
+  find_program(_py_path NAMES python3)
+  if(_py_path)
+    list(APPEND _candidates "${_py_path}")
+  endif()
+  list(APPEND _candidates /usr/bin/python3)
+  foreach(_py IN LISTS _candidates)
+    if(EXISTS "${_py}")
+      execute_process(COMMAND "${_py}" -c "import ${module}" RESULT_VARIABLE _rc
+                      OUTPUT_QUIET ERROR_QUIET)
+      if(_rc EQUAL 0)
+        set(${out} "${_py}" PARENT_SCOPE)
+        return()
+      endif()
+    endif()
+  endforeach()
+  set(${out} "" PARENT_SCOPE)
+endfunction()
+
+iksph_app_find_python(_py_vtk vtk)
+if(_py_vtk)
+  add_test(NAME app/vtk_reader
+    COMMAND "${_py_vtk}" "${CMAKE_CURRENT_SOURCE_DIR}/read_vtu.py" "${_quick}")
+  set_tests_properties(app/vtk_reader PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_quick)
+else()
+  message(STATUS "iksph app tests: app/vtk_reader skipped (no python3 with vtk; Debian: python3-vtk9)")
+endif()
+
+iksph_app_find_python(_py_mpl "matplotlib, numpy")
+if(_py_mpl)
+  add_test(NAME app/plot
+    COMMAND "${_py_mpl}" "${CMAKE_CURRENT_SOURCE_DIR}/check_plots.py"
+            "${_root}/scripts/plot_run.py" "${_quick}")
+  set_tests_properties(app/plot PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_quick)
+else()
+  message(STATUS "iksph app tests: app/plot skipped (no python3 with matplotlib and numpy)")
+endif()

@@ -1,0 +1,46 @@
+"""Runs scripts/plot_run.py on a results folder (per-run pictures and a one-run series chart) and
+checks that every picture is a PNG of a sensible size and that no temporary file is left.
+
+    python3 check_plots.py <scripts/plot_run.py> <results folder>
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def main():
+    script, folder = sys.argv[1], sys.argv[2]
+    with tempfile.TemporaryDirectory() as tmp:
+        chart = os.path.join(tmp, "series.png")
+        out = subprocess.run([sys.executable, script, folder, "--chart", chart],
+                             capture_output=True, text=True)
+        if out.returncode != 0:
+            print(out.stdout, out.stderr)
+            print("FAIL: plot_run.py exited with", out.returncode)
+            return 1
+        paths = [os.path.join(folder, n) for n in
+                 ("crack_pattern.png", "max_principal_stress.png", "pressure_history.png")]
+        paths.append(chart)
+        for p in paths:
+            with open(p, "rb") as f:
+                head = f.read(8)
+            size = os.path.getsize(p)
+            if head != b"\x89PNG\r\n\x1a\n" or size < 10000:
+                print(f"FAIL: {p} is not a PNG picture ({size} bytes)")
+                return 1
+        left = [n for n in os.listdir(folder) if ".tmp" in n]
+        if left:
+            print("FAIL: temporary files left:", left)
+            return 1
+        # A folder without summary.json is refused with a clear message.
+        bad = subprocess.run([sys.executable, script, tmp], capture_output=True, text=True)
+        if bad.returncode == 0 or "no summary.json" not in bad.stderr:
+            print("FAIL: plot_run.py accepted a folder without summary.json:", bad.stderr)
+            return 1
+    print("OK:", ", ".join(os.path.basename(p) for p in paths))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
