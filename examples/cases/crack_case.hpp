@@ -19,6 +19,8 @@
 #include "iksph/fracture/state.hpp"
 #include "iksph/scene/block.hpp"
 
+#include "cases/relax.hpp"
+
 namespace iksph::cases {
 
 /// Parameters of the pressurised-crack case. Confining stresses are
@@ -222,25 +224,10 @@ crack_result run_crack(
   const auto t0 = std::chrono::steady_clock::now();
   st s(std::move(blk.particles), pol);
   res.particles = s.particles().n_real;
-  std::vector<double> last(s.particles().n_real, 0);
-  for (std::size_t i = 0; i < last.size(); ++i) last[i] = s.particles().stress(i).norm();
-  while (s.step_count() < prm.max_steps) {
-    s.run(std::min(prm.check_every, prm.max_steps - s.step_count()));
-    double change = 0;
-    for (std::size_t i = 0; i < s.particles().n_real; ++i) {
-      const double v = s.particles().stress(i).norm();
-      if (!std::isfinite(v))
-        throw std::runtime_error("run_crack: the stress of particle " + std::to_string(i) +
-                                 " is not finite at step " + std::to_string(s.step_count()));
-      change = std::max(change, std::abs(v - last[i]));
-      last[i] = v;
-    }
-    res.last_change = change;
-    if (change < prm.settle_tolerance * dp) {
-      res.settled = true;
-      break;
-    }
-  }
+  const auto relax =
+      relax_until_settled(s, prm.check_every, prm.max_steps, prm.settle_tolerance * dp);
+  res.settled = relax.settled;
+  res.last_change = relax.last_change;
   res.steps = s.step_count();
   res.failures = s.events().size();
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -12,6 +12,8 @@
 #include "iksph/fracture/state.hpp"
 #include "iksph/scene/block.hpp"
 
+#include "cases/relax.hpp"
+
 namespace iksph::cases {
 
 /// Parameters of the Kirsch case. Far-field stresses are compression positive
@@ -102,17 +104,7 @@ kirsch_result run_kirsch(const kirsch_parameters& prm) {
   kirsch_result res;
   res.dx = dx;
   res.particles = s.particles().n_real;
-  std::vector<double> last(s.particles().n_real, 0);
-  while (s.step_count() < prm.max_steps) {
-    s.run(prm.check_every);
-    double change = 0;
-    for (std::size_t i = 0; i < s.particles().n_real; ++i) {
-      const double v = s.particles().stress(i).norm();
-      change = std::max(change, std::abs(v - last[i]));
-      last[i] = v;
-    }
-    if (change < prm.settle_tolerance * prm.sxx) break;
-  }
+  relax_until_settled(s, prm.check_every, prm.max_steps, prm.settle_tolerance * prm.sxx);
   res.steps = s.step_count();
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
