@@ -19,7 +19,7 @@
 #include "iksph/fracture/state.hpp"
 #include "iksph/scene/block.hpp"
 
-#include "cases/relax.hpp"
+#include "relax.hpp"
 
 namespace iksph::cases {
 

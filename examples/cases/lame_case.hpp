@@ -15,8 +15,8 @@
 #include "iksph/core/stepper.hpp"
 #include "iksph/fracture/state.hpp"
 
-#include "cases/breakdown_case.hpp"
-#include "cases/relax.hpp"
+#include "breakdown_case.hpp"
+#include "relax.hpp"
 
 namespace iksph::cases {
 
