@@ -73,8 +73,10 @@ class byte_reader {
       throw std::runtime_error("checkpoint '" + name_ + "': field '" + field + "' has " +
                                std::to_string(n) + " entries, the stepper expects " +
                                std::to_string(expected) + " (a different scene?)");
-    need(n * sizeof(T));
+    if (n > (b_.size() - at_) / sizeof(T))  // also guards n * sizeof(T) against overflow
+      throw std::runtime_error("checkpoint '" + name_ + "' is truncated (field '" + field + "')");
     v.resize(n);
+    if (n == 0) return;  // memcpy with the null data() of an empty vector is undefined
     std::memcpy(reinterpret_cast<char*>(v.data()), b_.data() + at_, n * sizeof(T));
     at_ += n * sizeof(T);
   }
