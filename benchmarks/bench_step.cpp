@@ -39,6 +39,8 @@
 #include "iksph/stabilisation/gray_monaghan_swift.hpp"
 #include "iksph/viscosity/monaghan.hpp"
 
+#include "bench_common.hpp"
+
 namespace {
 
 // ---- The case: the paper's rock on a square (cubic) lattice ------------------------------------
@@ -100,13 +102,7 @@ iksph::particle_set<Dim> rock_block(std::int64_t cells) {
   return std::move(block.particles);
 }
 
-int thread_count() {
-#if defined(_OPENMP)
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
+using bench::thread_count;
 
 /// Mean number of list entries per particle whose distance is inside `support` (the pairs
 /// that interact; the list also holds the skin).
@@ -124,13 +120,7 @@ double interacting_per_particle(std::span<const Vector> x, const iksph::neighbou
 void report(benchmark::State& state, int dim, std::size_t particles, std::size_t pairs,
             double in_support) {
   const double n = static_cast<double>(particles);
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
-                          static_cast<std::int64_t>(particles));
-  // (iterations * n * 1e-9 / seconds)^-1 = ns per particle-step.
-  state.counters["ns_per_particle_step"] = benchmark::Counter(
-      n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["pairs_per_second"] =
-      benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsIterationInvariantRate);
+  bench::step_counters(state, particles, pairs);
   char label[160];
   std::snprintf(label, sizeof label, "%dD N=%zu h/dx=%.1f nbr/p=%.1f (%.1f in 2h) threads=%d", dim,
                 particles, h_over_dx, static_cast<double>(pairs) / n, in_support, thread_count());
