@@ -25,6 +25,9 @@ option(IKSPH_BUILD_BENCHMARKS "Build the iksph benchmarks" ${PROJECT_IS_TOP_LEVE
 option(IKSPH_BUILD_EXAMPLES "Build the iksph examples" ${PROJECT_IS_TOP_LEVEL})
 option(IKSPH_WARNINGS_AS_ERRORS "Add -Werror to iksph's own tests, benchmarks and examples" OFF)
 option(IKSPH_INSTALL "Generate the install rules of iksph" ${PROJECT_IS_TOP_LEVEL})
+option(IKSPH_NATIVE
+       "Compile iksph's own tests, benchmarks, examples and app for this machine (-march=native)"
+       OFF)
 option(IKSPH_BUILD_APP
        "Build the iksph app (needs toml++ 3 and CLI11 2; skipped with a message without them)"
        ${PROJECT_IS_TOP_LEVEL})
@@ -70,6 +73,11 @@ target_compile_options(iksph_warnings INTERFACE
   $<$<CXX_COMPILER_ID:MSVC>:/W4 $<$<BOOL:${IKSPH_WARNINGS_AS_ERRORS}>:/WX>>
   $<$<NOT:$<CXX_COMPILER_ID:MSVC>>:-Wall -Wextra -Wpedantic
                                    $<$<BOOL:${IKSPH_WARNINGS_AS_ERRORS}>:-Werror>>)
+# The same own targets, optionally built for this machine's instruction set (FMA, AVX): 1.2-1.4x
+# faster steps here (docs/performance.md). Users of the library choose their own flags.
+if(IKSPH_NATIVE AND NOT MSVC)
+  target_compile_options(iksph_warnings INTERFACE -march=native)
+endif()
 
 # --- Tests, benchmarks, examples ----------------------------------------------------------------
 if(IKSPH_BUILD_TESTS OR IKSPH_BUILD_BENCHMARKS)

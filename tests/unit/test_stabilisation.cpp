@@ -331,9 +331,10 @@ TEST_CASE("randles_libersky in a stepper: linear velocity fields are differentia
   REQUIRE(n_full > 300);
   REQUIRE(n_surf > 200);
   // The stepper's velocity gradient is the SPH sum the correction concept documents: equal to
-  // G M^T B^T rebuilt independently, to rounding (~30 pair terms of size |G|, amplified by
-  // |B| <= 4): 1e-12 is 100x that.
-  CHECK(err_model <= 1e-12);
+  // G M^T B^T rebuilt independently (double kernel gradients), to the stepper's pair-cache
+  // rounding: (1/r) dW/dr is stored as float, 2^-24 = 6e-8 relative per pair term, amplified by
+  // |B| <= 4 (measured 3.2e-8). 1e-6 is 4x the worst case; an error in the sum is O(1).
+  CHECK(err_model <= 1e-6);
   // With correction, L = G M^T M^-T: rounding only, times cond(M) <= 1/0.274 < 4 here. 1e-10
   // at full neighbourhoods, and the same at the free surface and the hole, where no particle's
   // M is clamped by the default min_singular = 0.25 (the worst sigma_min is 0.274, at corners).

@@ -11,6 +11,7 @@
 
 #include "iksph/core/config.hpp"
 #include "iksph/core/diagnostics.hpp"
+#include "iksph/core/pair_sweeps.hpp"
 #include "iksph/core/particles.hpp"
 #include "iksph/core/stepper_options.hpp"
 #include "iksph/core/types.hpp"
@@ -163,6 +164,7 @@ class stepper {
         if (!tracker_type::intact(ps_, i)) tracker_type::clear_failed(ps_, i);
       tracker_.flood(ps_, nl_, opt_.discrimination_factor * spacing_, {}, 0, t_, p_l_, true);
       if constexpr (has_shielding) refresh_shielding();
+      refresh_clean();
     }
     if constexpr (has_b) velocity_gradient_pass();
     refresh_derived(0, n);
@@ -223,6 +225,7 @@ class stepper {
       ps_.x[i] += dt * ps_.v[i];
       moved2 = std::max(moved2, (ps_.x[i] - x_build_[i]).squaredNorm());
     }
+    cache_.valid = false;
     t_ += dt;
     if constexpr (has_fluid) {
       if constexpr (requires { pol_.fluid_loading.mark_balance_end(step_, t_); })
@@ -233,6 +236,7 @@ class stepper {
     if (moved2 > skin_half2_) {
       rebuild_neighbours();
       if constexpr (has_shielding) refresh_shielding();
+      refresh_clean();
     }
   }
 
@@ -249,8 +253,10 @@ class stepper {
     if constexpr (has_fracture) {
       const bool changed = tracker_.check_failures(
           ps_, nl_, pol_.fracture, opt_.discrimination_factor * spacing_, step_ + 1, t_, p_l_);
-      if constexpr (has_shielding)
-        if (changed) refresh_shielding();
+      if (changed) {
+        if constexpr (has_shielding) refresh_shielding();
+        refresh_clean();
+      }
     }
     refresh_derived(0, ps_.size());
   }
@@ -258,6 +264,9 @@ class stepper {
   /// Momentum pass: a_i = dv_i/dt at the current positions, velocities, stresses.
   void compute_forces() {
     const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps_.n_real);
+    if (!cache_.valid)
+      cache_.refresh_gradients(std::span<const vector_type>(ps_.x), ps_.n_real, nl_,
+                               [this](scalar_type r2) { return pair_gradient(r2); });
     IKSPH_OMP_PARALLEL_FOR
     for (std::ptrdiff_t i = 0; i < nr; ++i) a_[i] = acceleration_of(static_cast<std::size_t>(i));
   }
@@ -322,6 +331,7 @@ class stepper {
     const scalar_type radius = pol_.kernel.support() + skin;
     pol_.search.build(std::span<const vector_type>(ps_.x), ps_.n_real, radius, nl_);
     x_build_ = ps_.x;
+    cache_.valid = false;
     skin_half2_ = skin * skin / 4;
     ++rebuilds_;
   }
@@ -342,47 +352,36 @@ class stepper {
     }
   }
 
+  /// Velocity gradients L (and B) of the real particles from the current positions and
+  /// velocities; fills the kernel-gradient cache that the momentum pass at the same positions
+  /// reads. Clean rows take the branch-free sweep (core/pair_sweeps.hpp).
   void velocity_gradient_pass() {
+    cache_.g.resize(nl_.pair_count());  // allocates only when the list grew
+    const auto arrays = sweep_arrays();
+    const auto gradient = [this](scalar_type r2) { return pair_gradient(r2); };
     const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps_.n_real);
     IKSPH_OMP_PARALLEL_FOR
     for (std::ptrdiff_t k = 0; k < nr; ++k) {
       const std::size_t i = static_cast<std::size_t>(k);
-      if constexpr (has_states) {
+      const index_type* const row = nl_.indices.data() + nl_.offsets[i];
+      pair_scalar* const g_row = cache_.g.data() + nl_.offsets[i];
+      const std::size_t len = nl_.offsets[i + 1] - nl_.offsets[i];
+      tensor_type a = tensor_type::Zero(), m = tensor_type::Zero();
+      [[maybe_unused]] tensor_type mg = tensor_type::Zero();  // moment of failed neighbours
+      [[maybe_unused]] bool ghosts = false;
+      if (clean(i)) {
+        detail::clean_velocity_gradient<has_correction>(arrays, i, row, len, g_row, gradient, a, m);
+      } else {
         if (!tracker_type::intact(ps_, i)) {
           l_[i].setZero();
           continue;
         }
-      }
-      const vector_type xi = ps_.x[i], vi = ps_.v[i];
-      tensor_type a = tensor_type::Zero(), m = tensor_type::Zero();
-      [[maybe_unused]] tensor_type mg = tensor_type::Zero();  // moment of failed neighbours
-      [[maybe_unused]] bool ghosts = false;
-      const auto row = nl_(static_cast<index_type>(i));
-      for (std::size_t q = 0; q < row.size(); ++q) {
-        const index_type j = row[q];
-        [[maybe_unused]] bool failed = false;
-        if constexpr (has_states) {
-          failed = j < ps_.n_real && !tracker_type::intact(ps_, j);
-          if (failed && !pair_rule_type::failed_in_velocity_gradient && !has_extrapolation)
-            continue;
-          if constexpr (has_shielding)  // a cut pair: no partner, or a moving ghost
-            if (tracker_.pair_weights()[nl_.offsets[i] + q] != 1 && !(failed = has_extrapolation))
-              continue;
-        }
-        const vector_type dx = xi - ps_.x[j];
-        const scalar_type r2 = dx.squaredNorm();
-        if (r2 >= support2_) continue;
-        const vector_type gw = pol_.kernel.gradient_over_r(std::sqrt(r2)) * dx;
-        const vector_type vgw = vol_[j] * gw;
-        if constexpr (has_extrapolation) {
-          if (failed) {  // v_j = v_i + L_i (x_j - x_i): contributes L_i mg^T to a
-            mg.noalias() -= vgw * dx.transpose();
-            ghosts = true;
-            continue;
-          }
-        }
-        a.noalias() += (ps_.v[j] - vi) * vgw.transpose();
-        if constexpr (has_correction) m.noalias() -= vgw * dx.transpose();
+        constexpr detail::damaged_row_rule rule{pair_rule_type::failed_in_velocity_gradient,
+                                                has_extrapolation, has_correction};
+        ghosts = detail::damaged_velocity_gradient<rule>(
+            arrays, i, row, len, g_row, gradient,
+            [this](index_type j) { return j < ps_.n_real && !tracker_type::intact(ps_, j); },
+            has_shielding ? tracker_.pair_weights().data() + nl_.offsets[i] : nullptr, a, m, mg);
       }
       // With moving ghosts L = a_int + L Mg^T: L = a_int C^T, C = (I - Mg)^-1 (bounded); with
       // correction, L (M_int + Mg)^T = a_int + L Mg^T: the correction over intact neighbours.
@@ -398,6 +397,31 @@ class stepper {
         l_[i] = a;
       }
     }
+    cache_.valid = true;
+  }
+
+  /// (1/r) dW/dr at squared distance r2, rounded to the cache's precision (so that both pair
+  /// passes use the same value); 0 outside the support.
+  [[nodiscard]] scalar_type pair_gradient(scalar_type r2) const {
+    if (r2 >= support2_) return 0;
+    return static_cast<pair_scalar>(pol_.kernel.gradient_over_r(std::sqrt(r2)));
+  }
+
+  [[nodiscard]] bool clean(std::size_t i) const {  // always true without particle states
+    if constexpr (has_states) return cache_.clean[i] != 0;
+    return true;
+  }
+  void refresh_clean() {  // after the list or any state or shielding weight changed
+    if constexpr (has_states)
+      cache_.refresh_clean(
+          ps_.n_real, nl_,
+          [this](index_type j) { return j >= ps_.n_real || tracker_type::intact(ps_, j); },
+          has_shielding ? tracker_.pair_weights().data() : nullptr);
+  }
+
+  [[nodiscard]] detail::sweep_arrays<scalar_type, dimension> sweep_arrays() const {
+    return {ps_.x.data()->data(), ps_.v.data()->data(), vol_.data(),
+            ps_.mass.data(),      ps_.rho.data(),       s_rho2_.data()->data()};
   }
 
   /// Continuity, stress and energy of real particle i advanced by dt from l_[i].
@@ -419,21 +443,34 @@ class stepper {
     ps_.p[i] = pol_.eos.pressure(ps_.rho[i], ps_.e[i]);
   }
 
+  /// Acceleration of real particle i; also its viscous heating rate.
   [[nodiscard]] vector_type acceleration_of(std::size_t i) {
+    if constexpr (!has_artificial_stress && !has_hourglass) {
+      if (clean(i)) {
+        scalar_type heat = 0;
+        const vector_type acc =
+            detail::clean_momentum(sweep_arrays(), i, nl_.indices.data() + nl_.offsets[i],
+                                   nl_.offsets[i + 1] - nl_.offsets[i],
+                                   cache_.g.data() + nl_.offsets[i], pol_.viscosity, h_, c_, heat);
+        if constexpr (has_energy && has_viscosity) heat_[i] = scalar_type(0.5) * heat;
+        return acc + opt_.body_force;
+      }
+    }
     if constexpr (has_states)
       if (!tracker_type::intact(ps_, i)) return vector_type::Zero();  // xi_i = 0: frozen
-    const vector_type xi = ps_.x[i];
+    const vector_type xi = ps_.x[i], vi = ps_.v[i];
     const tensor_type si = s_rho2_[i];
     vector_type acc = vector_type::Zero();
     scalar_type heat = 0;
     const auto row = nl_(static_cast<index_type>(i));
+    const pair_scalar* const g_row = cache_.g.data() + nl_.offsets[i];
     for (std::size_t q = 0; q < row.size(); ++q) {
+      const scalar_type g = g_row[q];
+      if (g == 0) continue;  // outside the support
       const index_type j = row[q];
       const vector_type dx = xi - ps_.x[j];
       const scalar_type r2 = dx.squaredNorm();
-      if (r2 >= support2_) continue;
-      const scalar_type r = std::sqrt(r2);
-      const vector_type gw = pol_.kernel.gradient_over_r(r) * dx;
+      const vector_type gw = g * dx;
       if constexpr (has_states) {
         if (j < ps_.n_real && !tracker_type::intact(ps_, j)) {
           const bool water =
@@ -452,11 +489,12 @@ class stepper {
         }
       }
       tensor_type t = si + s_rho2_[j];
+      [[maybe_unused]] const scalar_type r = std::sqrt(r2);
       if constexpr (has_artificial_stress)
         t += pol_.artificial_stress.pair_factor(pol_.kernel.value(r) * inv_w_dx_) * (r_[i] + r_[j]);
       vector_type f = t * gw;
       if constexpr (has_viscosity) {
-        const vector_type vij = ps_.v[i] - ps_.v[j];
+        const vector_type vij = vi - ps_.v[j];
         const scalar_type pi = pol_.viscosity.pi(vij.dot(dx), r2, h_, c_,
                                                  scalar_type(0.5) * (ps_.rho[i] + ps_.rho[j]));
         f -= pi * gw;
@@ -491,7 +529,9 @@ class stepper {
   std::vector<tensor_type>
       f_;  // deformation gradient of real particles (only with hourglass control)
   std::vector<vector_type> x_build_;  // positions at the last neighbour build
-  tracker_type tracker_;              // fracture events and shielding (empty when unused)
+  using pair_scalar = float;
+  detail::pair_cache<pair_scalar> cache_;  // kernel gradients per pair, clean rows
+  tracker_type tracker_;                   // fracture events and shielding (empty when unused)
   scalar_type p_l_ = 0, spacing_ = 0;
   scalar_type t_ = 0, c_ = 0, h_ = 0, hg_k_ = 0, support2_ = 0, skin_half2_ = 0, inv_w_dx_ = 0;
   std::size_t step_ = 0, rebuilds_ = 0;

@@ -152,6 +152,8 @@ struct checkpoint_access {
     const auto skin = s.opt_.skin_factor * s.h_;
     s.pol_.search.build(std::span<const typename st::vector_type>(s.x_build_), nr,
                         s.pol_.kernel.support() + skin, s.nl_);
+    s.cache_.valid = false;  // derived state: recomputed, not stored
+    s.refresh_clean();
   }
 };
 

@@ -1,6 +1,7 @@
 // Monaghan artificial viscosity (the paper's T_ij).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <concepts>
 #include <stdexcept>
@@ -33,10 +34,12 @@ struct monaghan_viscosity {
       throw std::invalid_argument("monaghan_viscosity: 'eta2' must be finite and > 0");
   }
 
+  /// Pi_ij in (m/s)^2 / (kg/m^3); 0 for receding pairs (vr >= 0). One division and no branch
+  /// (the momentum pass's hot loop): with s = h min(vr, 0) / ((r^2 + eta^2 h^2) rho_bar),
+  /// mu = s rho_bar and Pi = -alpha c s + beta s^2 rho_bar.
   [[nodiscard]] Scalar pi(Scalar vr, Scalar r2, Scalar h, Scalar c, Scalar rho_bar) const noexcept {
-    if (vr >= 0) return 0;
-    const Scalar mu = h * vr / (r2 + eta2 * h * h);
-    return (-alpha * c * mu + beta * mu * mu) / rho_bar;
+    const Scalar s = h * std::min(vr, Scalar(0)) / ((r2 + eta2 * h * h) * rho_bar);
+    return s * (beta * s * rho_bar - alpha * c);
   }
 };
 
