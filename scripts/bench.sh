@@ -31,7 +31,7 @@ RESULTS=${RESULTS:-$BUILD_DIR/results}
 PYTHON=${PYTHON:-/usr/bin/python3}
 mkdir -p "$RESULTS"
 
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DIKSPH_BUILD_TESTS=OFF \
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DIKSPH_NATIVE=${IKSPH_NATIVE:-ON} -DIKSPH_BUILD_TESTS=OFF \
   -DIKSPH_BUILD_EXAMPLES=OFF -DIKSPH_BUILD_BENCHMARKS=ON >/dev/null
 cmake --build "$BUILD_DIR" -j"$jobs" --target iksph_benchmark_bench_step \
   iksph_benchmark_bench_paper iksph_benchmark_bench_search iksph_benchmark_bench_sort \
