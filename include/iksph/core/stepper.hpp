@@ -188,9 +188,10 @@ class stepper {
   /// min(C h / (c_p + max|v|), C sqrt(h / max|a|)), s.
   [[nodiscard]] scalar_type next_dt() const {
     if (opt_.fixed_dt > 0) return opt_.fixed_dt;
-    scalar_type v2 = 0, a2 = 0;
-    const std::size_t nr = ps_.n_real;
-    for (std::size_t i = 0; i < nr; ++i) {
+    scalar_type v2 = 0, a2 = 0;  // maxima: exact in any order, so any thread count
+    const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps_.n_real);
+    IKSPH_OMP(parallel for schedule(static) reduction(max : v2, a2))
+    for (std::ptrdiff_t i = 0; i < nr; ++i) {
       v2 = std::max(v2, ps_.v[i].squaredNorm());
       a2 = std::max(a2, a_[i].squaredNorm());
     }
