@@ -5,7 +5,8 @@
 #   scripts/bench.sh [--quick] [--no-sweep] [--lammps] [--jobs N]
 #
 #   --quick     smallest sizes only, no sweep (a check that the suite runs: about a minute)
-#   --no-sweep  skip the Kirsch run-time-against-error sweep (it takes several minutes)
+#   --no-sweep  skip the run-time-against-error sweeps, Kirsch hole and pressurised crack
+#               (they take several minutes each)
 #   --lammps    also run scripts/lammps_compare.sh (installs Debian's lammps when missing)
 #   --jobs N    build jobs (default 2)
 # Environment: BUILD_DIR (default build/bench), RESULTS (default $BUILD_DIR/results),
@@ -21,7 +22,7 @@ while [[ $# -gt 0 ]]; do
     --no-sweep) sweep=0 ;;
     --lammps) lammps=1 ;;
     --jobs) jobs="$2"; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (allowed: --quick --no-sweep --lammps --jobs N)" >&2; exit 2 ;;
   esac
   shift
@@ -35,7 +36,7 @@ cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DIKSPH_NATIVE=${IKSPH_NAT
   -DIKSPH_BUILD_EXAMPLES=OFF -DIKSPH_BUILD_BENCHMARKS=ON >/dev/null
 cmake --build "$BUILD_DIR" -j"$jobs" --target iksph_benchmark_bench_step \
   iksph_benchmark_bench_paper iksph_benchmark_bench_search iksph_benchmark_bench_sort \
-  iksph_benchmark_bench_kirsch
+  iksph_benchmark_bench_kirsch iksph_benchmark_bench_crack
 B="$BUILD_DIR/benchmarks"
 export OMP_WAIT_POLICY=passive
 
@@ -66,6 +67,9 @@ if [[ $sweep == 1 ]]; then
   OMP_NUM_THREADS=1 run kirsch.json "$B/bench_kirsch"
   "$PYTHON" benchmarks/pareto.py "$RESULTS/kirsch.json" --csv "$RESULTS/kirsch_sweep.csv" \
     --png "$RESULTS/kirsch_pareto.png"
+  OMP_NUM_THREADS=1 run crack.json "$B/bench_crack"
+  "$PYTHON" benchmarks/pareto.py "$RESULTS/crack.json" --csv "$RESULTS/crack_sweep.csv" \
+    --png "$RESULTS/crack_pareto.png"
 fi
 if [[ $lammps == 1 ]]; then
   RESULTS="$RESULTS" BUILD_DIR="$BUILD_DIR" scripts/lammps_compare.sh | tee "$RESULTS/lammps.log"
