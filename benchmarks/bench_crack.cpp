@@ -1,4 +1,4 @@
-// ctest-filter: BM_crack/cubic/h1.3/a5/correction_off/
+// ctest-filter: BM_crack/wendland_c2/h1.3/a5/correction_off/
 // Run time against error: the pressurised crack (examples/cases/crack_case.hpp, water particles
 // at 1 MPa in a crack of half-length a, dynamic relaxation to a settled state) with the opening
 // rule of tests/validation/test_crack.cpp (moving ghosts with shielding,
@@ -8,7 +8,7 @@
 // over |x| < 0.8a, the main metric; relative L2 of the maximum principal stress s1 against
 // Westergaard, on the case's region and on its fixed region), the steps and the run time (wall
 // and CPU). benchmarks/pareto.py turns the JSON output into a CSV and a Pareto chart. The smoke
-// test runs the cheapest configuration only.
+// test runs the cheapest configuration only (Wendland C2, h 1.3 dx, a/dx 5: about 2 s).
 // With -march=native on an AVX-512 machine, GCC 12 flags its own avx512fintrin.h (the
 // intentionally undefined `__m256d __Y = __Y` of _mm512_extractf64x4_pd, inlined into Eigen's
 // SelfAdjointEigenSolver of the moving-ghost rule's bounded inverse) as -Wmaybe-uninitialized:

@@ -132,6 +132,7 @@ def main():
     print("Pareto front: " + "; ".join(describe(r, case) for r in front))
     if args.png:
         import matplotlib
+        import matplotlib.ticker
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(7.5, 5))
@@ -144,7 +145,8 @@ def main():
             ax.scatter([r[time] for r in sel], [100 * r[err] for r in sel],
                        marker=m, s=45, label=f"{kern}, correction {corr}")
             for r in sel:
-                ax.annotate(f"h{r['h_over_dx']:.1f} a{r['a_over_dx']}",
+                note = "" if r["settled"] else " (not settled)"
+                ax.annotate(f"h{r['h_over_dx']:.1f} a{r['a_over_dx']}{note}",
                             (r[time], 100 * r[err]), fontsize=7,
                             xytext=(4, 3), textcoords="offset points")
         ax.plot([r[time] for r in front], [100 * r[err] for r in front], "k--",
@@ -153,6 +155,10 @@ def main():
             ax.axhline(t, color="grey", lw=0.6, ls=":")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        for axis in (ax.xaxis, ax.yaxis):  # plain numbers at 1, 2, 3, 5 x 10^k
+            axis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1, 2, 3, 5)))
+            axis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+            axis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xlabel(spec["xlabel"])
         ax.set_ylabel(spec["ylabel"])
         ax.set_title(spec["title"])
