@@ -33,5 +33,7 @@ foreach(_source IN LISTS _iksph_benchmarks)
     list(APPEND _args "--benchmark_filter=${_filter}")
   endif()
   add_test(NAME benchmark/${_name} COMMAND ${_target} ${_args})
-  set_tests_properties(benchmark/${_name} PROPERTIES LABELS benchmark)
+  # A benchmark that calls SkipWithError (a failed self-check) still exits 0: fail on its text.
+  set_tests_properties(benchmark/${_name} PROPERTIES LABELS benchmark
+                       FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endforeach()

@@ -210,12 +210,13 @@ struct raw_elastic_2d {
     ++rebuilds;
   }
 
-  /// (1/r) dW/dr of the cubic spline (iksph/kernel/cubic_spline.hpp), r < 2h.
+  /// (1/r) dW/dr of the cubic spline (iksph/kernel/cubic_spline.hpp), r < 2h, rounded to float
+  /// as the stepper's kernel-gradient cache stores it (core/pair_sweeps.hpp): the same numbers.
   [[nodiscard]] double gw_over_r(double r) const {
     const double q = r * inv_h;
-    if (q < 1) return grad_c * (-3 + 2.25 * q);
+    if (q < 1) return static_cast<float>(grad_c * (-3 + 2.25 * q));
     const double t = 2 - q;
-    return grad_c * -0.75 * t * t / q;
+    return static_cast<float>(grad_c * -0.75 * t * t / q);
   }
 
   void forces() {

@@ -29,6 +29,10 @@ def load(path):
     runs = {}
     for b in data["benchmarks"]:
         name = b.get("run_name", b["name"])
+        if b.get("error_occurred"):  # SkipWithError: a failed self-check, no figures
+            print(f"summarize: {os.path.basename(path)}: {name}: ERROR {b.get('error_message')}",
+                  file=sys.stderr)
+            continue
         if b.get("run_type") == "aggregate":
             if b.get("aggregate_name") == "median":
                 runs[name] = b
