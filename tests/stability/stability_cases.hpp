@@ -305,9 +305,11 @@ struct patch_result {
 };
 
 /// cases::run_patch (examples/cases/patch_case.hpp) on a lattice perturbed by `perturbation`
-/// dx, optionally relaxed first (`relax_iterations` > 0), run under the guard.
+/// dx, optionally relaxed first (`relax_iterations` > 0), run under the guard until settled
+/// (kinetic below 1e-7 of the elastic energy) but at least `min_steps` steps, at most 20000.
 template <class Config>
-patch_result run_perturbed_patch(double perturbation, int relax_iterations, int cells = 16) {
+patch_result run_perturbed_patch(double perturbation, int relax_iterations, int cells = 16,
+                                 std::size_t min_steps = 200) {
   using st = stepper<Config>;
   using vec = vector_t<double, 2>;
   const auto mat = elastic_material<>::from_young(17e9, 0.14, 2600);
@@ -343,7 +345,7 @@ patch_result run_perturbed_patch(double perturbation, int relax_iterations, int 
   st s(std::move(blk.particles), pol);
   while (s.step_count() < 20000) {
     guarded_run(s, 100, {}, [](const auto&, std::size_t, double) {});
-    if (s.step_count() > 200 && s.kinetic_energy() < 1e-7 * s.elastic_energy()) break;
+    if (s.step_count() > min_steps && s.kinetic_energy() < 1e-7 * s.elastic_energy()) break;
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.steps = s.step_count();

@@ -13,6 +13,7 @@
 #include "iksph/integrate/concept.hpp"
 #include "iksph/kernel/concept.hpp"
 #include "iksph/loading/concept.hpp"
+#include "iksph/momentum/forms.hpp"
 #include "iksph/search/concept.hpp"
 #include "iksph/stabilisation/concept.hpp"
 #include "iksph/stress/concept.hpp"
@@ -23,7 +24,8 @@ namespace iksph {
 /// A configuration is a struct of named aliases (see presets/elastic_solid.hpp):
 ///   scalar_type, dimension, kernel, eos, stress_model, viscosity,
 ///   artificial_stress, correction, hourglass, fracture, pair_rule, fluid_loading,
-///   neighbour_search, integrator, boundary.
+///   neighbour_search, integrator, boundary; optionally momentum (symmetric_momentum when
+///   absent, momentum/forms.hpp).
 /// Derive from a preset and override one slot:
 ///   struct mine : presets::elastic_solid<2> { using kernel = wendland_c2<2>; };
 /// `check_config<C>()` states each requirement with a message naming the
@@ -72,6 +74,8 @@ consteval bool check_config() {
                 "Config::pair_rule must model iksph::PairRule (iksph/fracture/pair_rule.hpp)");
   static_assert(FluidLoading<typename C::fluid_loading>,
                 "Config::fluid_loading must model iksph::FluidLoading (iksph/loading/concept.hpp)");
+  static_assert(MomentumForm<momentum_form_t<C>>,
+                "Config::momentum must model iksph::MomentumForm (iksph/momentum/forms.hpp)");
   return true;
 }
 

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "iksph/fracture/pair_rule.hpp"
 #include "iksph/fracture/state.hpp"
 #include "iksph/fracture/tracker.hpp"
+#include "iksph/momentum/forms.hpp"
 #include "iksph/search/neighbour_list.hpp"
 
 namespace iksph {
@@ -40,6 +42,8 @@ struct checkpoint_access;  // io/checkpoint.hpp
 ///                         - Pi_ij I + f_ij^n (R_i + R_j)) grad_i W_ij + g;
 ///   with the B of the velocity gradient (I for boundary particles): to first order in
 ///   strain the gradient of the discrete elastic energy (Bonet & Lok 1999), antisymmetric;
+///   with `Config::momentum = difference_momentum` the stress part is instead
+///   (1/rho_i) sum_j V_j (sigma_j - sigma_i) B_i grad_i W_ij (momentum/forms.hpp);
 /// - energy       de_i/dt = sigma_i : D_i / rho_i + viscous heating (only
 ///                when the EOS reads energy);
 /// - deviatoric stress by the stress model, pressure by the EOS, motion dx_i/dt = v_i.
@@ -74,6 +78,7 @@ class stepper {
   using integrator_type = typename Config::integrator;
   using boundary_type = typename Config::boundary;
   using options_type = stepper_options<scalar_type, dimension>;
+  using momentum_type = momentum_form_t<Config>;
 
   static constexpr bool has_energy = eos_type::uses_energy;
   static constexpr bool has_viscosity = viscosity_type::enabled;
@@ -91,6 +96,11 @@ class stepper {
   /// A per-particle matrix B multiplies sigma_i in the momentum sum.
   static constexpr bool has_b = has_correction || has_extrapolation;
   static constexpr bool has_boundary = boundary_type::enabled;
+  /// The momentum sum in difference form (sigma_j - sigma_i) instead of the symmetric one.
+  static constexpr bool has_difference = momentum_type::difference;
+  static_assert(!(has_difference && has_states),
+                "Config::momentum = difference_momentum is supported only without fracture and "
+                "fluid loading (momentum/forms.hpp)");
 
   /// The policy objects, by slot name. Empty ("off") policies take no space.
   struct policies {
@@ -159,6 +169,7 @@ class stepper {
           "radius (kernel support + skin)");
     apply_boundary();
     rebuild_neighbours();
+    if constexpr (has_difference) require_full_support();
     if constexpr (has_states) {
       for (std::size_t i = 0; i < nr; ++i)
         if (!tracker_type::intact(ps_, i)) tracker_type::clear_failed(ps_, i);
@@ -319,6 +330,23 @@ class stepper {
     if constexpr (has_extrapolation) return b_[i];
     return si;
   }
+  /// The difference momentum sum knows no traction-free surface (a free block's energy grows
+  /// 14 to 5e5-fold within 100 steps, docs/stability.md): every real particle needs a full kernel
+  /// support, boundary particles on every side. Checked by the Shepard sum sum_j V_j W_ij (1
+  /// inside, ~0.6 at an edge, ~0.35 at a corner), which must be at least 0.8.
+  void require_full_support() const {
+    for (std::size_t i = 0; i < ps_.n_real; ++i) {
+      scalar_type shepard = ps_.mass[i] / ps_.rho[i] * pol_.kernel.value(0);
+      for (const index_type j : nl_(static_cast<index_type>(i)))
+        shepard += ps_.mass[j] / ps_.rho[j] * pol_.kernel.value((ps_.x[i] - ps_.x[j]).norm());
+      if (!(shepard >= scalar_type(0.8)))
+        throw std::invalid_argument(
+            "stepper: Config::momentum = difference_momentum needs a full kernel support at every "
+            "real particle (boundary particles on every side, no free surface); particle " +
+            std::to_string(i) + " has the Shepard sum sum_j V_j W_ij = " + std::to_string(shepard) +
+            " (must be >= 0.8)");
+    }
+  }
   void refresh_shielding() {
     tracker_.compute_shielding(ps_, nl_, pol_.pair_rule.shield_radius(h_));
   }
@@ -346,9 +374,13 @@ class stepper {
       const scalar_type rho = ps_.rho[i];
       vol_[i] = ps_.mass[i] / rho;
       const tensor_type sigma = ps_.tau[i] - ps_.p[i] * tensor_type::Identity();
-      s_rho2_[i] = sigma / (rho * rho);
-      if constexpr (has_b)
-        if (i < ps_.n_real) s_rho2_[i] = s_rho2_[i] * b_[i];
+      if constexpr (has_difference) {
+        s_rho2_[i] = sigma;  // B_i multiplies the kernel gradient in the difference sum
+      } else {
+        s_rho2_[i] = sigma / (rho * rho);
+        if constexpr (has_b)
+          if (i < ps_.n_real) s_rho2_[i] = s_rho2_[i] * b_[i];
+      }
       if constexpr (has_artificial_stress) r_[i] = pol_.artificial_stress.particle_term(sigma, rho);
     }
   }
@@ -446,7 +478,7 @@ class stepper {
 
   /// Acceleration of real particle i; also its viscous heating rate.
   [[nodiscard]] vector_type acceleration_of(std::size_t i) {
-    if constexpr (!has_artificial_stress && !has_hourglass) {
+    if constexpr (!has_artificial_stress && !has_hourglass && !has_difference) {
       if (clean(i)) {
         scalar_type heat = 0;
         const vector_type acc =
@@ -462,6 +494,7 @@ class stepper {
     const vector_type xi = ps_.x[i], vi = ps_.v[i];
     const tensor_type si = s_rho2_[i];
     vector_type acc = vector_type::Zero();
+    [[maybe_unused]] vector_type stress_sum = vector_type::Zero();  // difference form
     scalar_type heat = 0;
     const auto row = nl_(static_cast<index_type>(i));
     const pair_scalar* const g_row = cache_.g.data() + nl_.offsets[i];
@@ -489,11 +522,19 @@ class stepper {
           if (w != 1) continue;  // the pair is cut
         }
       }
-      tensor_type t = si + s_rho2_[j];
       [[maybe_unused]] const scalar_type r = std::sqrt(r2);
+      vector_type f = vector_type::Zero();
+      if constexpr (has_difference) {
+        if constexpr (has_b)
+          stress_sum.noalias() += vol_[j] * ((s_rho2_[j] - si) * (b_[i] * gw));
+        else
+          stress_sum.noalias() += vol_[j] * ((s_rho2_[j] - si) * gw);
+      } else {
+        f.noalias() += (si + s_rho2_[j]) * gw;
+      }
       if constexpr (has_artificial_stress)
-        t += pol_.artificial_stress.pair_factor(pol_.kernel.value(r) * inv_w_dx_) * (r_[i] + r_[j]);
-      vector_type f = t * gw;
+        f.noalias() += pol_.artificial_stress.pair_factor(pol_.kernel.value(r) * inv_w_dx_) *
+                       ((r_[i] + r_[j]) * gw);
       if constexpr (has_viscosity) {
         const vector_type vij = vi - ps_.v[j];
         const scalar_type pi = pol_.viscosity.pi(vij.dot(dx), r2, h_, c_,
@@ -511,6 +552,7 @@ class stepper {
       acc.noalias() += ps_.mass[j] * f;
     }
     if constexpr (has_energy && has_viscosity) heat_[i] = scalar_type(0.5) * heat;
+    if constexpr (has_difference) acc += stress_sum / ps_.rho[i];
     return acc + opt_.body_force;
   }
 
@@ -522,7 +564,8 @@ class stepper {
   neighbour_list nl_;
   std::vector<vector_type> a_;       // acceleration of real particles, m/s^2
   std::vector<tensor_type> l_;       // velocity gradient of real particles, 1/s
-  std::vector<tensor_type> s_rho2_;  // sigma B / rho^2 of all particles (B = I when uncorrected)
+  std::vector<tensor_type> s_rho2_;  // sigma B / rho^2 of all particles (B = I when uncorrected);
+                                     // sigma itself with the difference momentum
   std::vector<tensor_type> b_;       // gradient correction B of real particles (only when enabled)
   std::vector<scalar_type> vol_;     // m / rho of all particles, m^3
   std::vector<tensor_type> r_;       // artificial stress (only when enabled)

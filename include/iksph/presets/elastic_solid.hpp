@@ -10,6 +10,7 @@
 #include "iksph/integrate/kick_drift_kick.hpp"
 #include "iksph/kernel/cubic_spline.hpp"
 #include "iksph/loading/concept.hpp"
+#include "iksph/momentum/forms.hpp"
 #include "iksph/search/cell_list.hpp"
 #include "iksph/stabilisation/concept.hpp"
 #include "iksph/stress/jaumann_hypoelastic.hpp"
@@ -20,7 +21,7 @@ namespace iksph::presets {
 /// The all-off elastic solid: cubic B-spline kernel (the paper's), linear EOS (no energy),
 /// Jaumann hypoelasticity, no viscosity, no artificial stress, no gradient
 /// correction, no hourglass control, no fracture, no water loading, cell list, kick-drift-kick,
-/// free surfaces. Derive from it and override slots:
+/// free surfaces, the symmetric (conservative) momentum sum. Derive from it and override slots:
 ///   struct mine : iksph::presets::elastic_solid<2> {
 ///     using correction = iksph::randles_libersky<2>;
 ///   };
@@ -41,6 +42,7 @@ struct elastic_solid {
   using neighbour_search = cell_list<Dim, Scalar>;
   using integrator = kick_drift_kick<Scalar>;
   using boundary = no_boundary;
+  using momentum = symmetric_momentum;
 };
 
 }  // namespace iksph::presets

@@ -10,6 +10,7 @@
 #include "iksph/integrate/kick_drift_kick.hpp"
 #include "iksph/kernel/cubic_spline.hpp"
 #include "iksph/loading/two_phase_loading.hpp"
+#include "iksph/momentum/forms.hpp"
 #include "iksph/search/cell_list.hpp"
 #include "iksph/stabilisation/concept.hpp"
 #include "iksph/stress/jaumann_hypoelastic.hpp"
@@ -46,6 +47,7 @@ struct two_phase_iksph {
   using neighbour_search = cell_list<Dim, Scalar>;
   using integrator = kick_drift_kick<Scalar>;
   using boundary = stress_layer<Dim, Scalar>;
+  using momentum = symmetric_momentum;
 };
 
 }  // namespace iksph::presets
