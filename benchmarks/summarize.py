@@ -118,7 +118,7 @@ def main():
         sp = ms(full1) / ms(full2)
         spe = ms(el1) / ms(el2) if el1 and el2 else float("nan")
         target("2-thread speedup >= 1.8 (full, 300 x 300)",
-               f"{sp:.2f} (elastic: {spe:.2f}; shared, loaded machine)", sp >= 1.8)
+               f"{sp:.2f} (elastic: {spe:.2f}; needs an otherwise idle machine)", sp >= 1.8)
     else:
         target("2-thread speedup >= 1.8", "-", None)
     mem = find(rss, "BM_paper/full/300/threads:1")
@@ -148,7 +148,7 @@ def main():
         else:
             target("LAMMPS comparison", " ".join(parts) or "no result", None)
 
-    print("\nissue #4 targets (Release; the machine is shared: medians of one run)")
+    print("\nissue #4 targets (Release; medians of one run; timings need an otherwise idle machine)")
     w = max(len(t) for t, _, _ in rows)
     for t, v, s in rows:
         print(f"  [{s:^12}] {t:<{w}}  {v}")

@@ -31,6 +31,8 @@ BUILD_DIR=${BUILD_DIR:-build/bench}
 RESULTS=${RESULTS:-$BUILD_DIR/results}
 PYTHON=${PYTHON:-/usr/bin/python3}
 mkdir -p "$RESULTS"
+# Timings need an otherwise idle machine: say how busy it was before we start.
+echo "bench.sh: load average at the start: $(cut -d' ' -f1-3 /proc/loadavg) (2 cores: above ~0.5 the thread figures suffer)"
 
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DIKSPH_NATIVE=${IKSPH_NATIVE:-ON} -DIKSPH_BUILD_TESTS=OFF \
   -DIKSPH_BUILD_EXAMPLES=OFF -DIKSPH_BUILD_BENCHMARKS=ON >/dev/null
