@@ -34,6 +34,8 @@ struct switchable_artificial_stress {
     return on_ ? gms_.pair_factor(w_ratio) : 0.0;
   }
   [[nodiscard]] double spacing(double h) const noexcept { return gms_.spacing(h); }
+  /// Read by the stepper: when false its clean rows keep the sweep without artificial stress.
+  [[nodiscard]] bool active() const noexcept { return on_; }
 
  private:
   iksph::gray_monaghan_swift<2> gms_{0.0, 4};

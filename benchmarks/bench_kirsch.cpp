@@ -16,6 +16,7 @@
 #include "iksph/presets/elastic_solid.hpp"
 
 #include "../examples/cases/kirsch_case.hpp"
+#include "bench_sweep.hpp"
 
 namespace {
 
@@ -48,30 +49,14 @@ void bm_kirsch(benchmark::State& state, int kernel_id, double h_over_dx, int a_o
 }
 
 template <class Kernel, class Correction>
-void add(const char* kernel, int kernel_id, const char* corr, bool corrected) {
-  for (const double hdx : {1.3, 1.5})
-    for (const int adx : {4, 8}) {
-      char name[96];
-      std::snprintf(name, sizeof name, "BM_kirsch/%s/h%.1f/a%d/correction_%s", kernel, hdx, adx,
-                    corr);
-      benchmark::RegisterBenchmark(name, bm_kirsch<kirsch_config<Kernel, Correction>>, kernel_id,
-                                   hdx, adx, corrected)
-          ->Iterations(1)
-          ->UseRealTime()
-          ->Unit(benchmark::kSecond);
-    }
-}
+struct kirsch_case {
+  static void run(benchmark::State& state, int kernel_id, double h_over_dx, int a_over_dx,
+                  bool corrected) {
+    bm_kirsch<kirsch_config<Kernel, Correction>>(state, kernel_id, h_over_dx, a_over_dx, corrected);
+  }
+};
 
-[[maybe_unused]] const bool registered = [] {
-  using cubic = iksph::cubic_spline<2>;
-  using wendland = iksph::wendland_c2<2>;
-  using off = iksph::no_correction<2>;
-  using on = iksph::randles_libersky<2>;
-  add<cubic, off>("cubic", 0, "off", false);
-  add<cubic, on>("cubic", 0, "on", true);
-  add<wendland, off>("wendland_c2", 1, "off", false);
-  add<wendland, on>("wendland_c2", 1, "on", true);
-  return true;
-}();
+[[maybe_unused]] const bool registered =
+    (bench::register_accuracy_sweep<kirsch_case>("BM_kirsch", {4, 8}), true);
 
 }  // namespace

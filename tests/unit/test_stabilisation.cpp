@@ -427,3 +427,78 @@ TEST_CASE("stepper with artificial stress: a spacing outside the kernel support 
     if (dx_over_h < kappa) CHECK_FALSE(rejected);  // a valid spacing must be accepted
   }
 }
+
+namespace {
+
+/// Gray-Monaghan-Swift switchable at run time through the optional `active()` member
+/// (stabilisation/concept.hpp), as the app's policy is.
+struct switchable_gms {
+  using scalar_type = double;
+  static constexpr int dimension = 2;
+  static constexpr bool enabled = true;
+  iksph::gray_monaghan_swift<2> gms{0.3, 4};
+  bool on = false;
+  [[nodiscard]] tens<2> particle_term(const tens<2>& s, double rho) const {
+    return on ? gms.particle_term(s, rho) : tens<2>::Zero();
+  }
+  [[nodiscard]] double pair_factor(double w) const { return on ? gms.pair_factor(w) : 0.0; }
+  [[nodiscard]] double spacing(double h) const { return gms.spacing(h); }
+  [[nodiscard]] bool active() const { return on; }
+};
+static_assert(iksph::ArtificialStress<switchable_gms>);
+
+struct switchable_solid : iksph::presets::elastic_solid<2> {
+  using artificial_stress = switchable_gms;
+};
+
+/// Positions after `steps` steps of a block stretched by a velocity field (so that tensile
+/// stresses, and with them the artificial stress, appear).
+template <class Config>
+std::vector<iksph::vector_t<double, 2>> stretched_block(
+    typename iksph::stepper<Config>::policies pol, int steps) {
+  const double dx = 0.01;
+  auto block = iksph::scene::make_block<2>({{0.0, 0.0}, {0.2, 0.2}}, dx, 2600.0);
+  for (std::size_t i = 0; i < block.particles.size(); ++i)
+    block.particles.v[i] =
+        iksph::vector_t<double, 2>(2.0 * block.particles.x[i][0], -0.5 * block.particles.x[i][1]);
+  iksph::stepper<Config> s(std::move(block.particles), pol);
+  for (int k = 0; k < steps; ++k) s.step();
+  return {s.particles().x.begin(), s.particles().x.end()};
+}
+
+}  // namespace
+
+TEST_CASE("artificial stress switched off at run time (active() false) is the compiled-out step",
+          "[artificial_stress][stepper]") {
+  // With active() false the stepper takes the sweep of a configuration without the term (the
+  // fast clean-row sweep, which is why active() exists: docs/performance.md), and the motion
+  // must be that configuration's bit for bit over 50 steps; switched on, the term must change
+  // the motion.
+  const double h = 1.3 * 0.01;
+  const auto mat = iksph::elastic_material<double>::from_young(17e9, 0.14, 2600.0);
+  using plain = iksph::presets::elastic_solid<2>;
+  const auto x_plain =
+      stretched_block<plain>({plain::kernel(h), plain::eos(mat.bulk_modulus(), mat.density),
+                              plain::stress_model(mat.shear_modulus())},
+                             50);
+  auto pol = iksph::stepper<switchable_solid>::policies{
+      .kernel = switchable_solid::kernel(h),
+      .eos = switchable_solid::eos(mat.bulk_modulus(), mat.density),
+      .stress = switchable_solid::stress_model(mat.shear_modulus())};
+  pol.artificial_stress.gms = iksph::gray_monaghan_swift<2>(0.3, 4, 1 / 1.3);
+  const auto x_off = stretched_block<switchable_solid>(pol, 50);
+  pol.artificial_stress.on = true;
+  const auto x_on = stretched_block<switchable_solid>(pol, 50);
+  REQUIRE(x_off.size() == x_plain.size());
+  double diff_off = 0, diff_on = 0;
+  for (std::size_t i = 0; i < x_plain.size(); ++i) {
+    diff_off = std::max(diff_off, (x_off[i] - x_plain[i]).norm());
+    diff_on = std::max(diff_on, (x_on[i] - x_plain[i]).norm());
+  }
+  std::printf(
+      "switchable artificial stress, 50 steps: max |x_off - x| = %.3g m, "
+      "max |x_on - x| = %.3g m\n",
+      diff_off, diff_on);
+  CHECK(diff_off == 0.0);
+  CHECK(diff_on > 1e-12);  // positions ~0.1 m: far above round-off (1e-17 m)
+}

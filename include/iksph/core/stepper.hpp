@@ -397,6 +397,20 @@ class stepper {
     return static_cast<pair_scalar>(pol_.kernel.gradient_over_r(std::sqrt(r2)));
   }
 
+  /// False when the artificial stress is compiled out, or when its policy has an `active()`
+  /// member that says it is switched off at run time: then clean rows keep the fast sweep.
+  [[nodiscard]] bool artificial_stress_active() const {
+    if constexpr (!has_artificial_stress)
+      return false;
+    else if constexpr (requires { bool(pol_.artificial_stress.active()); })
+      return pol_.artificial_stress.active();
+    else
+      return true;
+  }
+  [[nodiscard]] scalar_type artificial_stress_factor(scalar_type r) const {
+    return pol_.artificial_stress.pair_factor(pol_.kernel.value(r) * inv_w_dx_);
+  }
+
   [[nodiscard]] bool clean(std::size_t i) const {  // always true without particle states
     if constexpr (has_states) return cache_.clean[i] != 0;
     return true;

@@ -59,8 +59,8 @@ void stepper<Config>::velocity_gradient_pass() {
 /// Acceleration of real particle i (the momentum sum of its row); also its viscous heating rate.
 template <class Config>
 auto stepper<Config>::acceleration_of(std::size_t i) -> vector_type {
-  if constexpr (!has_artificial_stress && !has_hourglass && !has_difference) {
-    if (clean(i)) {
+  if constexpr (!has_hourglass && !has_difference) {
+    if (clean(i) && !artificial_stress_active()) {
       scalar_type heat = 0;
       const vector_type acc =
           detail::clean_momentum(sweep_arrays(), i, nl_.indices.data() + nl_.offsets[i],
@@ -110,12 +110,13 @@ auto stepper<Config>::acceleration_of(std::size_t i) -> vector_type {
         stress_sum.noalias() += vol_[j] * ((s_rho2_[j] - si) * (b_[i] * gw));
       else
         stress_sum.noalias() += vol_[j] * ((s_rho2_[j] - si) * gw);
+      if constexpr (has_artificial_stress)
+        f.noalias() += artificial_stress_factor(r) * ((r_[i] + r_[j]) * gw);
     } else {
-      f.noalias() += (si + s_rho2_[j]) * gw;
+      tensor_type t = si + s_rho2_[j];  // one 2x2 product per pair, artificial stress or not
+      if constexpr (has_artificial_stress) t += artificial_stress_factor(r) * (r_[i] + r_[j]);
+      f.noalias() = t * gw;
     }
-    if constexpr (has_artificial_stress)
-      f.noalias() += pol_.artificial_stress.pair_factor(pol_.kernel.value(r) * inv_w_dx_) *
-                     ((r_[i] + r_[j]) * gw);
     if constexpr (has_viscosity) {
       const vector_type vij = vi - ps_.v[j];
       const scalar_type pi =

@@ -17,6 +17,9 @@ namespace iksph {
 /// - `a.pair_factor(w_ratio)` -> S: f^n, where w_ratio = W(r_ij)/W(dx) >= 0.
 /// - `a.spacing(h)` -> S: the reference particle spacing dx of W(dx), m, given
 ///   the smoothing length h (m).
+///
+/// Optional: `a.active()` -> bool. A policy that can be switched off at run time (the app's)
+/// returns false then, and the stepper's intact rows keep the sweep without the term.
 template <class A>
 concept ArtificialStress = requires(const A a,
                                     const tensor_t<typename A::scalar_type, A::dimension> t,
