@@ -102,7 +102,12 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
       iksph::scene::add_stress_layer(blk, iksph::scene::all_sides, layers, far, sc.ramp_steps);
   const typename Config::eos eos(
       {sc.density, mat.bulk_modulus(), sc.hugoniot_b, sc.hugoniot_c, sc.gruneisen});
-  if (sc.initial_stress)
+  if (sc.initial_stress && sc.initial_field == initial_field_choice::kirsch)
+    iksph::scene::set_stress_field(
+        blk.particles, eos,
+        iksph::scene::kirsch_field<>{vec(sc.wells[0].centre[0], sc.wells[0].centre[1]),
+                                     sc.wells[0].radius, far, sc.poisson});
+  else if (sc.initial_stress)
     iksph::scene::set_uniform_stress(blk.particles, eos, far,
                                      -sc.poisson * (sc.sigma_x + sc.sigma_y));
   typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),

@@ -356,6 +356,7 @@ scene_spec read_scene(const std::filesystem::path& file) {
   scene_spec s;
   s.file = file;
   bool ramp_given = false;
+  int initial_field_line = 1;
   const std::set<std::string> top = {"scene", "domain",    "material", "method", "confining",
                                      "wells", "fractures", "loading",  "run",    "output"};
   for (auto&& [k, v] : root)
@@ -454,6 +455,15 @@ scene_spec read_scene(const std::filesystem::path& file) {
     s.sigma_x = r.number("sigma_x", closed(-1e10, 1e10, "Pa (compression positive)"));
     s.sigma_y = r.number("sigma_y", closed(-1e10, 1e10, "Pa (compression positive)"));
     s.initial_stress = r.boolean("initial_stress", true);
+    s.initial_field = r.choice("initial_field", {"uniform", "kirsch"}, "uniform") == "uniform"
+                          ? initial_field_choice::uniform
+                          : initial_field_choice::kirsch;
+    initial_field_line =
+        t && t->get("initial_field") ? line_of(*t->get("initial_field")) : r.line();
+    if (s.initial_field == initial_field_choice::kirsch && !s.initial_stress)
+      fail(file, initial_field_line, "confining.initial_field",
+           "\"kirsch\" sets the initial stress, but confining.initial_stress = false",
+           "\"uniform\" or \"kirsch\", the latter with initial_stress = true");
     ramp_given = t && t->contains("ramp_steps");
     s.ramp_steps = static_cast<std::size_t>(r.integer("ramp_steps", 0, 100000000, "steps", 0));
     r.finish();
@@ -488,6 +498,10 @@ scene_spec read_scene(const std::filesystem::path& file) {
       s.wells.push_back(w);
     }
   }
+  if (s.initial_field == initial_field_choice::kirsch && s.wells.size() != 1)
+    fail(file, initial_field_line, "confining.initial_field",
+         "\"kirsch\" needs exactly one well, the scene has " + std::to_string(s.wells.size()),
+         "\"uniform\", or \"kirsch\" with one [[wells]] table");
   {  // [[fractures]]
     const auto fs = table_array("fractures", "[[fractures]] tables");
     for (std::size_t k = 0; k < fs.size(); ++k) {

@@ -29,6 +29,8 @@ enum class pair_rule_choice { paper, shielded, moving };
 enum class rate_unit_choice { pascal_per_step, pascal_per_second };
 /// Kind of a fracture: hydraulic ones hold water at set-up, natural ones are dry.
 enum class fracture_kind { hydraulic, natural };
+/// confining.initial_field.
+enum class initial_field_choice { uniform, kirsch };
 
 /// A 2D point, m.
 using point = std::array<double, 2>;
@@ -82,6 +84,8 @@ struct scene_spec {
   // [confining]
   double sigma_x = 0, sigma_y = 0;  ///< Pa, compression positive
   bool initial_stress = true;
+  /// The initial stress: the far field everywhere, or the Kirsch field around the (one) well.
+  initial_field_choice initial_field = initial_field_choice::uniform;
   std::size_t ramp_steps = 0;
   // [[wells]], [[fractures]]
   std::vector<well_spec> wells;

@@ -7,8 +7,10 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "iksph/analytic/kirsch.hpp"
 #include "iksph/boundary/stress_layer.hpp"
 #include "iksph/core/particles.hpp"
 #include "iksph/core/types.hpp"
@@ -198,20 +200,11 @@ stress_layer<Dim, Scalar> add_stress_layer(lattice_block<Dim, Scalar>& b, unsign
   return layer;
 }
 
-/// Sets every real particle to the uniform stress sigma (Pa, tension
-/// positive; `sigma_zz` the out-of-plane stress of plane strain, ignored in
-/// 3D) at e = 0: p = -tr(sigma)/3, tau = sigma + p I, and the density that
-/// the EOS maps to p (Newton iterations on eos.pressure).
-template <class Particles, class Eos>
-void set_uniform_stress(
-    Particles& ps, const Eos& eos,
-    const tensor_t<typename Particles::scalar_type, Particles::dimension>& sigma,
-    typename Particles::scalar_type sigma_zz = 0) {
-  using S = typename Particles::scalar_type;
-  constexpr int D = Particles::dimension;
-  using T = tensor_t<S, D>;
-  const S tr3 = sigma.trace() + (D == 2 ? sigma_zz : S(0));
-  const S p = -tr3 / 3;
+namespace detail {
+
+/// The density at which `eos` gives pressure p at e = 0 (Newton iterations on eos.pressure).
+template <class Eos, class S>
+S density_for_pressure(const Eos& eos, S p) {
   const S k = eos.bulk_modulus(), rho0 = eos.reference_density();
   S rho = rho0 * (1 + p / k);
   for (int it = 0; it < 50; ++it) {
@@ -222,13 +215,73 @@ void set_uniform_stress(
     rho -= step;
     if (std::abs(step) < rho * S(1e-15)) break;
   }
+  return rho;
+}
+
+}  // namespace detail
+
+/// Sets every real particle i to the stress `field(x_i)` at e = 0. `field` returns a
+/// std::pair (sigma, sigma_zz): sigma in Pa, tension positive; sigma_zz the out-of-plane stress
+/// of plane strain (ignored in 3D). Then p = -tr(sigma)/3, tau = sigma + p I, and the density is
+/// the one the EOS maps to p (Newton iterations on eos.pressure).
+template <class Particles, class Eos, class Field>
+void set_stress_field(Particles& ps, const Eos& eos, Field&& field) {
+  using S = typename Particles::scalar_type;
+  constexpr int D = Particles::dimension;
+  using T = tensor_t<S, D>;
   for (std::size_t i = 0; i < ps.n_real; ++i) {
+    const auto [sigma, sigma_zz] = field(ps.x[i]);
+    const S p = -(sigma.trace() + (D == 2 ? S(sigma_zz) : S(0))) / 3;
     ps.p[i] = p;
-    ps.tau[i] = sigma + p * T::Identity();
-    if constexpr (D == 2) ps.tau_zz[i] = sigma_zz + p;
-    ps.rho[i] = rho;
+    ps.tau[i] = T(sigma) + p * T::Identity();
+    if constexpr (D == 2) ps.tau_zz[i] = S(sigma_zz) + p;
+    ps.rho[i] = detail::density_for_pressure(eos, p);
     ps.e[i] = 0;
   }
 }
+
+/// Sets every real particle to the uniform stress sigma (Pa, tension
+/// positive; `sigma_zz` the out-of-plane stress of plane strain, ignored in
+/// 3D) at e = 0: set_stress_field with a constant field.
+template <class Particles, class Eos>
+void set_uniform_stress(
+    Particles& ps, const Eos& eos,
+    const tensor_t<typename Particles::scalar_type, Particles::dimension>& sigma,
+    typename Particles::scalar_type sigma_zz = 0) {
+  set_stress_field(ps, eos, [&](const auto&) { return std::pair{sigma, sigma_zz}; });
+}
+
+/// The plane-strain Kirsch field around a dry circular hole (centre, radius a) in an infinite
+/// plate under the far-field stress `far` (Pa, TENSION POSITIVE, principal axes along x and y:
+/// far(0, 1) must be 0), as a field for set_stress_field: the static equilibrium that an
+/// in-situ balance converges to, so a run started from it releases nothing at the wall.
+/// sigma_zz = nu (sigma_xx + sigma_yy). Inside the hole (r < a) the far field is returned.
+template <class Scalar = double>
+struct kirsch_field {
+  vector_t<Scalar, 2> centre;
+  Scalar radius;
+  tensor_t<Scalar, 2> far;
+  Scalar poisson;
+
+  [[nodiscard]] std::pair<tensor_t<Scalar, 2>, Scalar> operator()(
+      const vector_t<Scalar, 2>& x) const {
+    if (!(radius > 0)) throw std::invalid_argument("kirsch_field: 'radius' must be > 0 m");
+    if (far(0, 1) != 0 || far(1, 0) != 0)
+      throw std::invalid_argument("kirsch_field: 'far' must be diagonal (principal axes x, y)");
+    const vector_t<Scalar, 2> d = x - centre;
+    const Scalar r = d.norm();
+    if (r < radius) return {far, poisson * far.trace()};
+    const Scalar th = std::atan2(d[1], d[0]);
+    // analytic::kirsch is compression positive.
+    const auto k = analytic::kirsch<Scalar>(radius, Scalar(0), -far(0, 0), -far(1, 1), r, th);
+    const Scalar c = std::cos(th), s = std::sin(th);
+    tensor_t<Scalar, 2> rot;
+    rot << c, -s, s, c;
+    tensor_t<Scalar, 2> polar;
+    polar << -k.rr, -k.rt, -k.rt, -k.tt;
+    const tensor_t<Scalar, 2> sigma = rot * polar * rot.transpose();
+    return {sigma, poisson * sigma.trace()};
+  }
+};
 
 }  // namespace iksph::scene
