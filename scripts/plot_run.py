@@ -13,12 +13,18 @@ read from each folder's summary.json (scene.series_value, scene.series_variable)
     python3 scripts/plot_run.py results/B2
     python3 scripts/plot_run.py --chart results/series_A.png results/A1 results/A2 results/A3 results/A4
 
+A case whose scene is the same as another's but for its [scene] labels (A3, B2 and C2 are
+METHOD.md's base case) can stand in on a chart: `--stand-in results/B2 scenes/paper/C2.toml`
+draws B2's loads under C2's name and series value, after checking that every table of the
+run's scene.toml other than [scene] equals that of C2.toml.
+
 Every picture is written to a temporary name, then renamed.
 """
 import argparse
 import json
 import os
 import sys
+import tomllib
 
 import matplotlib
 
@@ -122,10 +128,33 @@ def plot_run(folder):
     return written
 
 
-def plot_chart(path, folders):
+def stand_in_summary(folder, scene_file):
+    """The folder's summary with the [scene] labels of scene_file; the scenes must be the same
+    model (every table but [scene] equal), else ValueError."""
+    with open(os.path.join(folder, "scene.toml"), "rb") as f:
+        ran = tomllib.load(f)
+    with open(scene_file, "rb") as f:
+        other = tomllib.load(f)
+    strip = lambda d: {k: v for k, v in d.items() if k != "scene"}  # noqa: E731
+    if strip(ran) != strip(other):
+        keys = sorted(k for k in set(ran) | set(other)
+                      if k != "scene" and ran.get(k) != other.get(k))
+        raise ValueError(f"{scene_file} is not the scene run in {folder}: "
+                         f"tables {', '.join(keys)} differ")
+    summary = read_summary(folder)
+    sc = dict(summary["scene"])
+    for key in ("name", "series", "series_variable", "series_value"):
+        if key in other["scene"]:
+            sc[key] = other["scene"][key]
+    summary["scene"] = sc
+    return summary
+
+
+def plot_chart(path, folders, stand_ins=()):
     rows = []
-    for folder in folders:
-        summary = read_summary(folder)
+    summaries = [read_summary(folder) for folder in folders]
+    summaries += [stand_in_summary(folder, scene) for folder, scene in stand_ins]
+    for summary in summaries:
         sc = summary["scene"]
         rows.append((sc["series_value"], sc, summary["characteristic_loads"]))
     rows.sort(key=lambda r: r[0])
@@ -155,15 +184,27 @@ def main(argv):
     p.add_argument("folders", nargs="+", help="results folders written by `iksph run`")
     p.add_argument("--chart", metavar="FILE.png",
                    help="also draw the characteristic-load chart of these folders (a series)")
+    p.add_argument("--stand-in", nargs=2, action="append", default=[],
+                   metavar=("FOLDER", "SCENE.toml"),
+                   help="on the chart, FOLDER's loads under SCENE's name and series labels "
+                        "(the two scenes must differ only in [scene])")
+    p.add_argument("--chart-only", action="store_true",
+                   help="draw only the chart, not each folder's pictures")
     args = p.parse_args(argv)
     for folder in args.folders:
         if not os.path.isfile(os.path.join(folder, "summary.json")):
             p.error(f"{folder}: no summary.json (not a finished `iksph run` results folder)")
-    for folder in args.folders:
-        for path in plot_run(folder):
-            print(path)
+    if args.stand_in and not args.chart:
+        p.error("--stand-in applies to a --chart")
+    if not args.chart_only:
+        for folder in args.folders:
+            for path in plot_run(folder):
+                print(path)
     if args.chart:
-        print(plot_chart(args.chart, args.folders))
+        try:
+            print(plot_chart(args.chart, args.folders, args.stand_in))
+        except (ValueError, OSError) as e:
+            p.error(str(e))
     return 0
 
 
