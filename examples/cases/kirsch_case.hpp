@@ -75,16 +75,10 @@ kirsch_result run_kirsch(const kirsch_parameters& prm) {
   auto layer = scene::add_stress_layer(blk, scene::all_sides, layers, far);
   // The sides carry the Kirsch stress itself, so the finite plate has the
   // infinite plate's solution and only the SPH error is measured.
-  for (std::size_t k = 0; k < blk.particles.boundary_count(); ++k) {
-    const auto& xg = blk.particles.x[blk.particles.n_real + k];
-    const double r = xg.norm(), th = std::atan2(xg[1], xg[0]), c = std::cos(th), sn = std::sin(th);
-    const auto ex = analytic::kirsch(a, prm.wall_pressure, prm.sxx, prm.syy, r, th);
-    tensor_t<double, 2> sg;  // polar -> Cartesian, back to tension positive
-    sg(0, 0) = -(c * c * ex.rr + sn * sn * ex.tt - 2 * c * sn * ex.rt);
-    sg(1, 1) = -(sn * sn * ex.rr + c * c * ex.tt + 2 * c * sn * ex.rt);
-    sg(0, 1) = sg(1, 0) = -((ex.rr - ex.tt) * c * sn + ex.rt * (c * c - sn * sn));
-    layer.sigma_particle.push_back(sg);
-  }
+  const scene::kirsch_field<> field{vector_t<double, 2>(0, 0), a, far, prm.poisson,
+                                    prm.wall_pressure};
+  for (std::size_t k = 0; k < blk.particles.boundary_count(); ++k)
+    layer.sigma_particle.push_back(field(blk.particles.x[blk.particles.n_real + k]).first);
   const typename Config::eos eos(mat.bulk_modulus(), mat.density);
   scene::set_uniform_stress(blk.particles, eos, far, -prm.poisson * (prm.sxx + prm.syy));
 

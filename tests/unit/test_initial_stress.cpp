@@ -73,6 +73,12 @@ TEST_CASE("kirsch_field: traction-free wall, far field at infinity, in equilibri
     }
   std::printf("kirsch_field: max |div sigma| a / |far| = %.2e\n", worst);
   CHECK(worst <= 1e-6);
+  // A wall pressure p_w loads the wall: sigma n = -p_w n.
+  const iksph::scene::kirsch_field<> kp{c, a, a1_far(), nu, 5e6};
+  for (const double th : {0.0, 0.7, 2.2}) {
+    const vec n(std::cos(th), std::sin(th));
+    CHECK((kp(c + a * (1 + 1e-12) * n).first * n + 5e6 * n).norm() <= 1e-9 * scale);
+  }
   // Inside the hole: the far field.
   CHECK((k(c).first - a1_far()).norm() == 0.0);
   tens shear = a1_far();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -229,13 +230,15 @@ void set_stress_field(Particles& ps, const Eos& eos, Field&& field) {
   using S = typename Particles::scalar_type;
   constexpr int D = Particles::dimension;
   using T = tensor_t<S, D>;
+  S last_p = std::numeric_limits<S>::quiet_NaN(), rho = 0;  // one Newton solve per new p
   for (std::size_t i = 0; i < ps.n_real; ++i) {
     const auto [sigma, sigma_zz] = field(ps.x[i]);
     const S p = -(sigma.trace() + (D == 2 ? S(sigma_zz) : S(0))) / 3;
+    if (!(p == last_p)) rho = detail::density_for_pressure(eos, last_p = p);
     ps.p[i] = p;
     ps.tau[i] = T(sigma) + p * T::Identity();
     if constexpr (D == 2) ps.tau_zz[i] = S(sigma_zz) + p;
-    ps.rho[i] = detail::density_for_pressure(eos, p);
+    ps.rho[i] = rho;
     ps.e[i] = 0;
   }
 }
@@ -256,12 +259,14 @@ void set_uniform_stress(
 /// far(0, 1) must be 0), as a field for set_stress_field: the static equilibrium that an
 /// in-situ balance converges to, so a run started from it releases nothing at the wall.
 /// sigma_zz = nu (sigma_xx + sigma_yy). Inside the hole (r < a) the far field is returned.
+/// `wall_pressure` (Pa, pushing the wall outwards) loads the hole (analytic::kirsch's p_w).
 template <class Scalar = double>
 struct kirsch_field {
   vector_t<Scalar, 2> centre;
   Scalar radius;
   tensor_t<Scalar, 2> far;
   Scalar poisson;
+  Scalar wall_pressure = 0;
 
   [[nodiscard]] std::pair<tensor_t<Scalar, 2>, Scalar> operator()(
       const vector_t<Scalar, 2>& x) const {
@@ -273,7 +278,7 @@ struct kirsch_field {
     if (r < radius) return {far, poisson * far.trace()};
     const Scalar th = std::atan2(d[1], d[0]);
     // analytic::kirsch is compression positive.
-    const auto k = analytic::kirsch<Scalar>(radius, Scalar(0), -far(0, 0), -far(1, 1), r, th);
+    const auto k = analytic::kirsch<Scalar>(radius, wall_pressure, -far(0, 0), -far(1, 1), r, th);
     const Scalar c = std::cos(th), s = std::sin(th);
     tensor_t<Scalar, 2> rot;
     rot << c, -s, s, c;
