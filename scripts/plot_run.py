@@ -135,10 +135,8 @@ def stand_in_summary(folder, scene_file):
         ran = tomllib.load(f)
     with open(scene_file, "rb") as f:
         other = tomllib.load(f)
-    strip = lambda d: {k: v for k, v in d.items() if k != "scene"}  # noqa: E731
-    if strip(ran) != strip(other):
-        keys = sorted(k for k in set(ran) | set(other)
-                      if k != "scene" and ran.get(k) != other.get(k))
+    keys = sorted(k for k in set(ran) | set(other) if k != "scene" and ran.get(k) != other.get(k))
+    if keys:
         raise ValueError(f"{scene_file} is not the scene run in {folder}: "
                          f"tables {', '.join(keys)} differ")
     summary = read_summary(folder)
