@@ -13,7 +13,7 @@
 #include <toml++/toml.h>
 #include <unistd.h>
 
-#include "iksph/fracture/principal.hpp"
+#include "iksph/base/principal.hpp"
 #include "iksph/io/csv.hpp"
 #include "iksph/version.hpp"
 

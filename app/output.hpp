@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "iksph/fracture/characteristic_loads.hpp"
-#include "iksph/fracture/state.hpp"
+#include "iksph/analysis/characteristic_loads.hpp"
+#include "iksph/base/state.hpp"
 
 #include "scene.hpp"
 #include "vtu.hpp"

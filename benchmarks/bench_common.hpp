@@ -21,7 +21,7 @@
 #endif
 
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"

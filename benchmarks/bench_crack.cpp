@@ -27,7 +27,7 @@
 
 #include "iksph/boundary/stress_layer.hpp"
 #include "iksph/correction/randles_libersky.hpp"
-#include "iksph/fracture/pair_rule.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/kernel/wendland_c2.hpp"
 #include "iksph/loading/two_phase_loading.hpp"
 #include "iksph/presets/elastic_solid.hpp"

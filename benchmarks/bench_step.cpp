@@ -27,10 +27,10 @@
 #include <omp.h>
 #endif
 
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/correction/randles_libersky.hpp"
-#include "iksph/detail/openmp.hpp"
+#include "iksph/base/openmp.hpp"
 #include "iksph/eos/mie_grueneisen.hpp"
 #include "iksph/hourglass/ganzenmueller.hpp"
 #include "iksph/presets/elastic_solid.hpp"

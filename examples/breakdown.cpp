@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "iksph/fracture/mohr_coulomb.hpp"
-#include "iksph/fracture/pair_rule.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/io/csv.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 

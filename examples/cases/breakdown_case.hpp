@@ -19,12 +19,12 @@
 
 #include "iksph/analytic/kirsch.hpp"
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/core/material.hpp"
-#include "iksph/core/particles.hpp"
+#include "iksph/base/material.hpp"
+#include "iksph/base/particles.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"
-#include "iksph/fracture/principal.hpp"
-#include "iksph/fracture/state.hpp"
+#include "iksph/base/principal.hpp"
+#include "iksph/base/state.hpp"
 #include "iksph/scene/block.hpp"
 
 namespace iksph::cases {

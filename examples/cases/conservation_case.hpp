@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/scene/block.hpp"
 

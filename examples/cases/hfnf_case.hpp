@@ -7,9 +7,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
-#include "iksph/fracture/characteristic_loads.hpp"
+#include "iksph/analysis/characteristic_loads.hpp"
 #include "iksph/io/csv.hpp"
 #include "iksph/scene/block.hpp"
 #include "iksph/scene/fracture_network.hpp"

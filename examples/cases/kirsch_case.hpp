@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "iksph/analytic/kirsch.hpp"
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
-#include "iksph/fracture/state.hpp"
+#include "iksph/base/state.hpp"
 #include "iksph/scene/block.hpp"
 
 #include "relax.hpp"

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "iksph/analytic/kirsch.hpp"
-#include "iksph/core/material.hpp"
-#include "iksph/core/particles.hpp"
+#include "iksph/base/material.hpp"
+#include "iksph/base/particles.hpp"
 #include "iksph/core/stepper.hpp"
-#include "iksph/fracture/state.hpp"
+#include "iksph/base/state.hpp"
 
 #include "breakdown_case.hpp"
 #include "relax.hpp"

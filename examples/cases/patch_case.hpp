@@ -9,7 +9,7 @@
 #include <random>
 
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/scene/block.hpp"
 

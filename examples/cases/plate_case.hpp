@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "iksph/analytic/beam.hpp"
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/scene/block.hpp"
 

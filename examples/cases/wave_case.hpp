@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/scene/block.hpp"
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include <iksph/fracture/concept.hpp>
-#include <iksph/fracture/state.hpp>
+#include <iksph/base/state.hpp>
 
 namespace rocklab {
 

@@ -10,7 +10,7 @@
 #include <exception>
 #include <string>
 
-#include "iksph/io/checkpoint.hpp"
+#include "iksph/drive/checkpoint.hpp"
 
 #include "scene.hpp"
 

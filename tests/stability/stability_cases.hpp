@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "iksph/core/guard.hpp"
-#include "iksph/core/material.hpp"
+#include "iksph/drive/guard.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/io/csv.hpp"
 #include "iksph/scene/block.hpp"

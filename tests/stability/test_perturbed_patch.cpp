@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/core/guard.hpp"
+#include "iksph/drive/guard.hpp"
 #include "iksph/correction/randles_libersky.hpp"
 #include "iksph/hourglass/ganzenmueller.hpp"
 #include "iksph/momentum/forms.hpp"

@@ -12,7 +12,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "iksph/io/checkpoint.hpp"
+#include "iksph/drive/checkpoint.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 
 #include "restart/scene.hpp"

@@ -12,7 +12,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/fracture/concept.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"

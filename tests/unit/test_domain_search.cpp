@@ -13,7 +13,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "iksph/fracture/state.hpp"
+#include "iksph/base/state.hpp"
 #include "iksph/scene/block.hpp"
 #include "iksph/scene/fracture_network.hpp"
 

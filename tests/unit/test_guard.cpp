@@ -1,4 +1,4 @@
-// Run-time guard (iksph/core/guard.hpp): non-finite fields, density ratio, strain increment
+// Run-time guard (iksph/drive/guard.hpp): non-finite fields, density ratio, strain increment
 // and a collapsing time step are reported with step, particle, field and value; guarded_run
 // writes the last good state and throws iksph::guard_error.
 #include <cmath>
@@ -11,8 +11,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "iksph/core/guard.hpp"
-#include "iksph/core/material.hpp"
+#include "iksph/drive/guard.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 #include "iksph/scene/block.hpp"
 

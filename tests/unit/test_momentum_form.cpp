@@ -12,7 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/correction/randles_libersky.hpp"
 #include "iksph/hourglass/ganzenmueller.hpp"

@@ -11,8 +11,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "iksph/core/material.hpp"
-#include "iksph/core/particles.hpp"
+#include "iksph/base/material.hpp"
+#include "iksph/base/particles.hpp"
 #include "iksph/eos/linear.hpp"
 #include "iksph/eos/mie_grueneisen.hpp"
 #include "iksph/scene/block.hpp"

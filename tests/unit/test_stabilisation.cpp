@@ -16,7 +16,7 @@
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/correction/randles_libersky.hpp"
 #include "iksph/presets/elastic_solid.hpp"

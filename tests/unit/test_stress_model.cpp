@@ -13,7 +13,7 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/stress/jaumann_hypoelastic.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <omp.h>
 #endif
 
-#include "iksph/core/material.hpp"
+#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/block.hpp"

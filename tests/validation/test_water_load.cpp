@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/fracture/pair_rule.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/loading/two_phase_loading.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph {
 

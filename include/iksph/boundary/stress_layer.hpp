@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "iksph/boundary/concept.hpp"
-#include "iksph/core/particles.hpp"
-#include "iksph/core/types.hpp"
+#include "iksph/base/particles.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph {
 

@@ -4,11 +4,11 @@
 #include <concepts>
 
 #include "iksph/boundary/concept.hpp"
-#include "iksph/core/particles.hpp"
+#include "iksph/base/particles.hpp"
 #include "iksph/correction/concept.hpp"
 #include "iksph/eos/concept.hpp"
 #include "iksph/fracture/concept.hpp"
-#include "iksph/fracture/pair_rule.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/hourglass/concept.hpp"
 #include "iksph/integrate/concept.hpp"
 #include "iksph/kernel/concept.hpp"
@@ -71,7 +71,7 @@ consteval bool check_config() {
                 "Config::fracture must be default constructible (stepper<Config>::policies "
                 "default-initialises it)");
   static_assert(PairRule<typename C::pair_rule>,
-                "Config::pair_rule must model iksph::PairRule (iksph/fracture/pair_rule.hpp)");
+                "Config::pair_rule must model iksph::PairRule (iksph/interaction/pair_rule.hpp)");
   static_assert(FluidLoading<typename C::fluid_loading>,
                 "Config::fluid_loading must model iksph::FluidLoading (iksph/loading/concept.hpp)");
   static_assert(MomentumForm<momentum_form_t<C>>,

@@ -10,8 +10,8 @@
 #include <span>
 #include <vector>
 
-#include "iksph/core/types.hpp"
-#include "iksph/detail/openmp.hpp"
+#include "iksph/base/types.hpp"
+#include "iksph/base/openmp.hpp"
 #include "iksph/search/neighbour_list.hpp"
 
 namespace iksph::detail {

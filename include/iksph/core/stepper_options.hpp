@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph {
 

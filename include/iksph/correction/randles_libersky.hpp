@@ -7,7 +7,7 @@
 
 #include <Eigen/SVD>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 #include "iksph/correction/concept.hpp"
 
 namespace iksph {

@@ -3,7 +3,7 @@
 
 #include <concepts>
 
-#include "iksph/fracture/state.hpp"
+#include "iksph/base/state.hpp"
 
 namespace iksph {
 

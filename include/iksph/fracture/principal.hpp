@@ -1,33 +1,4 @@
-// Principal stresses s1 >= s2 >= s3 of a particle's full (3D) stress, tension positive.
+// Forwarding header (iksph 0.x): moved to iksph/base/principal.hpp; kept for one minor version.
 #pragma once
 
-#include <algorithm>
-#include <array>
-#include <cmath>
-
-#include <Eigen/Eigenvalues>
-
-#include "iksph/core/types.hpp"
-
-namespace iksph {
-
-/// Sorted principal stresses {s1, s2, s3}, s1 >= s2 >= s3 (Pa, tension
-/// positive) of the in-plane stress `sigma` and, in 2D plane strain, the
-/// out-of-plane stress `sigma_zz` (ignored in 3D).
-template <class Scalar, int Dim>
-std::array<Scalar, 3> principal_stresses(const tensor_t<Scalar, Dim>& sigma, Scalar sigma_zz) {
-  std::array<Scalar, 3> s{};
-  if constexpr (Dim == 2) {
-    const Scalar mean = (sigma(0, 0) + sigma(1, 1)) / 2, half = (sigma(0, 0) - sigma(1, 1)) / 2;
-    const Scalar rad = std::sqrt(half * half + sigma(0, 1) * sigma(0, 1));
-    s = {mean + rad, mean - rad, sigma_zz};
-  } else {
-    Eigen::SelfAdjointEigenSolver<tensor_t<Scalar, 3>> es;
-    es.computeDirect(sigma, Eigen::EigenvaluesOnly);
-    s = {es.eigenvalues()[0], es.eigenvalues()[1], es.eigenvalues()[2]};
-  }
-  std::sort(s.begin(), s.end(), [](Scalar a, Scalar b) { return a > b; });
-  return s;
-}
-
-}  // namespace iksph
+#include "iksph/base/principal.hpp"

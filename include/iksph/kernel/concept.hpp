@@ -18,7 +18,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph {
 

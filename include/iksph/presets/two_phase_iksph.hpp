@@ -5,7 +5,7 @@
 #include "iksph/correction/concept.hpp"
 #include "iksph/eos/mie_grueneisen.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"
-#include "iksph/fracture/pair_rule.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/hourglass/concept.hpp"
 #include "iksph/integrate/kick_drift_kick.hpp"
 #include "iksph/kernel/cubic_spline.hpp"

@@ -13,8 +13,8 @@
 
 #include "iksph/analytic/kirsch.hpp"
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/core/particles.hpp"
-#include "iksph/core/types.hpp"
+#include "iksph/base/particles.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph::scene {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "iksph/core/particles.hpp"
-#include "iksph/core/types.hpp"
-#include "iksph/fracture/state.hpp"
+#include "iksph/base/particles.hpp"
+#include "iksph/base/types.hpp"
+#include "iksph/base/state.hpp"
 
 namespace iksph::scene {
 

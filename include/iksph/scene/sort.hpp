@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/core/particles.hpp"
-#include "iksph/core/types.hpp"
+#include "iksph/base/particles.hpp"
+#include "iksph/base/types.hpp"
 #include "iksph/scene/block.hpp"
 
 namespace iksph::scene {

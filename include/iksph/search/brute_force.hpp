@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <span>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 #include "iksph/search/concept.hpp"
 #include "iksph/search/neighbour_list.hpp"
 

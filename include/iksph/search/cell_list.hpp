@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 #include "iksph/search/concept.hpp"
 #include "iksph/search/neighbour_list.hpp"
 

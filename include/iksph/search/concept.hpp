@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 #include "iksph/search/neighbour_list.hpp"
 
 namespace iksph {

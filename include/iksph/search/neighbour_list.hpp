@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "iksph/core/types.hpp"
-#include "iksph/detail/openmp.hpp"
+#include "iksph/base/types.hpp"
+#include "iksph/base/openmp.hpp"
 
 namespace iksph {
 

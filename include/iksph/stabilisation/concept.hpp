@@ -3,7 +3,7 @@
 
 #include <concepts>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph {
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 #include "iksph/stabilisation/concept.hpp"
 
 namespace iksph {

@@ -5,7 +5,7 @@
 #include <concepts>
 #include <stdexcept>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 #include "iksph/stress/concept.hpp"
 
 namespace iksph {

@@ -1,7 +1,7 @@
 // The pair force of a failed neighbour (a stress ghost) on an intact particle (paper Eq. 6-9, 13).
 #pragma once
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph::detail {
 

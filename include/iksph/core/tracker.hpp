@@ -7,10 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "iksph/core/particles.hpp"
-#include "iksph/detail/openmp.hpp"
-#include "iksph/fracture/principal.hpp"
-#include "iksph/fracture/state.hpp"
+#include "iksph/base/particles.hpp"
+#include "iksph/base/openmp.hpp"
+#include "iksph/base/principal.hpp"
+#include "iksph/base/state.hpp"
 #include "iksph/search/neighbour_list.hpp"
 
 namespace iksph::detail {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "iksph/core/types.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph::detail {
 

@@ -1,0 +1,252 @@
+// Checkpoint and restart of a stepper: the complete dynamic state in one versioned, checksummed
+// binary file, written atomically.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include "iksph/core/stepper.hpp"
+#include "iksph/io/csv.hpp"
+
+namespace iksph {
+
+namespace detail {
+
+/// FNV-1a, 64 bit.
+inline std::uint64_t fnv1a(const char* data, std::size_t n,
+                           std::uint64_t h = 14695981039346656037ull) {
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= static_cast<unsigned char>(data[k]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+/// Appends raw bytes of trivially laid out values (same build only: the fingerprint checks it).
+class byte_writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  [[nodiscard]] const std::vector<char>& bytes() const noexcept { return buf_; }
+
+ private:
+  void append(const char* p, std::size_t n) {
+    if (n == 0) return;
+    const std::size_t old = buf_.size();
+    buf_.resize(old + n);
+    std::memcpy(buf_.data() + old, p, n);
+  }
+  std::vector<char> buf_;
+};
+
+class byte_reader {
+ public:
+  byte_reader(const std::string& b, std::string name) : b_(b), name_(std::move(name)) {}
+  template <class T>
+  T get() {
+    T v;
+    need(sizeof(T));
+    std::memcpy(reinterpret_cast<char*>(&v), b_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return v;
+  }
+  /// Reads a vector whose length must be `expected` (or any length if expected == npos).
+  template <class T>
+  void get_vector(std::vector<T>& v, std::size_t expected, const char* field) {
+    const auto n = get<std::uint64_t>();
+    if (expected != static_cast<std::size_t>(-1) && n != expected)
+      throw std::runtime_error("checkpoint '" + name_ + "': field '" + field + "' has " +
+                               std::to_string(n) + " entries, the stepper expects " +
+                               std::to_string(expected) + " (a different scene?)");
+    if (n > (b_.size() - at_) / sizeof(T))  // also guards n * sizeof(T) against overflow
+      throw std::runtime_error("checkpoint '" + name_ + "' is truncated (field '" + field + "')");
+    v.resize(n);
+    if (n == 0) return;  // memcpy with the null data() of an empty vector is undefined
+    std::memcpy(reinterpret_cast<char*>(v.data()), b_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
+  }
+  [[nodiscard]] bool done() const noexcept { return at_ == b_.size(); }
+
+ private:
+  void need(std::size_t n) const {
+    if (b_.size() - at_ < n)
+      throw std::runtime_error("checkpoint '" + name_ + "' is truncated (payload too short)");
+  }
+  const std::string& b_;
+  std::string name_;
+  std::size_t at_ = 0;
+};
+
+/// The stepper's private state, for io/checkpoint.hpp only (a friend of stepper).
+template <class Config>
+struct checkpoint_access {
+  using st = stepper<Config>;
+  using event_type = typename st::event_type;
+
+  static void write(const st& s, byte_writer& w) {
+    const auto& ps = s.ps_;
+    w.put_vector(ps.x), w.put_vector(ps.v), w.put_vector(ps.mass), w.put_vector(ps.rho);
+    w.put_vector(ps.p), w.put_vector(ps.tau), w.put_vector(ps.tau_zz), w.put_vector(ps.e);
+    w.put_vector(ps.fixed), w.put_vector(ps.state), w.put_vector(ps.x0);
+    w.put_vector(s.a_), w.put_vector(s.l_), w.put_vector(s.b_), w.put_vector(s.f_);
+    w.put_vector(s.heat_), w.put_vector(s.x_build_), w.put_vector(s.tracker_.pair_weights());
+    w.put_vector(s.vol_), w.put_vector(s.s_rho2_), w.put_vector(s.r_);
+    const auto& ev = s.tracker_.events();
+    w.put(static_cast<std::uint64_t>(ev.size()));
+    for (const auto& e : ev) {
+      w.put(static_cast<std::uint64_t>(e.step)), w.put(e.time), w.put(e.pressure);
+      w.put(e.particle), w.put(e.position), w.put(static_cast<std::int32_t>(e.kind));
+    }
+    w.put(s.t_), w.put(s.p_l_), w.put(static_cast<std::uint64_t>(s.step_));
+    w.put(static_cast<std::uint64_t>(s.rebuilds_)), w.put(s.pol_.integrator.damping());
+    if constexpr (requires { s.pol_.fluid_loading.balance_time; })
+      w.put(s.pol_.fluid_loading.balance_time);
+  }
+
+  static void read(st& s, byte_reader& r) {
+    auto& ps = s.ps_;
+    const std::size_t n = ps.size(), nr = ps.n_real, any = static_cast<std::size_t>(-1);
+    r.get_vector(ps.x, n, "x"), r.get_vector(ps.v, n, "v"), r.get_vector(ps.mass, n, "mass");
+    r.get_vector(ps.rho, n, "rho"), r.get_vector(ps.p, n, "p"), r.get_vector(ps.tau, n, "tau");
+    r.get_vector(ps.tau_zz, ps.tau_zz.size(), "tau_zz"), r.get_vector(ps.e, ps.e.size(), "e");
+    r.get_vector(ps.fixed, n, "fixed"), r.get_vector(ps.state, n, "state");
+    r.get_vector(ps.x0, n, "x0"), r.get_vector(s.a_, nr, "a"), r.get_vector(s.l_, nr, "L");
+    r.get_vector(s.b_, s.b_.size(), "B"), r.get_vector(s.f_, s.f_.size(), "F");
+    r.get_vector(s.heat_, s.heat_.size(), "heat"), r.get_vector(s.x_build_, n, "x_build");
+    std::vector<std::uint8_t> w;
+    r.get_vector(w, any, "pair_weights");
+    // Derived per-particle data as the last pass left it (boundary particles' entries can lag
+    // their state by a half step, so they are stored, not recomputed).
+    r.get_vector(s.vol_, n, "volume"), r.get_vector(s.s_rho2_, n, "sigma_over_rho2");
+    r.get_vector(s.r_, s.r_.size(), "artificial_stress");
+    std::vector<event_type> ev(static_cast<std::size_t>(r.get<std::uint64_t>()));
+    for (auto& e : ev) {
+      e.step = static_cast<std::size_t>(r.get<std::uint64_t>());
+      e.time = r.get<decltype(e.time)>(), e.pressure = r.get<decltype(e.pressure)>();
+      e.particle = r.get<decltype(e.particle)>(), e.position = r.get<decltype(e.position)>();
+      e.kind = static_cast<decltype(e.kind)>(r.get<std::int32_t>());
+    }
+    s.tracker_.restore(std::move(ev), std::move(w));
+    s.t_ = r.get<decltype(s.t_)>(), s.p_l_ = r.get<decltype(s.p_l_)>();
+    s.step_ = static_cast<std::size_t>(r.get<std::uint64_t>());
+    s.rebuilds_ = static_cast<std::size_t>(r.get<std::uint64_t>());
+    s.pol_.integrator.set_damping(r.get<typename st::scalar_type>());
+    if constexpr (requires { s.pol_.fluid_loading.balance_time; })
+      s.pol_.fluid_loading.balance_time = r.get<decltype(s.pol_.fluid_loading.balance_time)>();
+    // The neighbour list of the last build, from the positions it was built at.
+    const auto skin = s.opt_.skin_factor * s.h_;
+    s.pol_.search.build(std::span<const typename st::vector_type>(s.x_build_), nr,
+                        s.pol_.kernel.support() + skin, s.nl_);
+    s.cache_.valid = false;  // derived state: recomputed, not stored
+    s.refresh_clean();
+  }
+};
+
+inline constexpr char checkpoint_magic[8] = {'I', 'K', 'S', 'P', 'H', 'C', 'K', '1'};
+inline constexpr std::uint32_t checkpoint_version = 1;
+
+template <class Config>
+std::uint64_t checkpoint_fingerprint(const stepper<Config>& s) {
+  const std::string name = typeid(Config).name();
+  std::uint64_t h = fnv1a(name.data(), name.size());
+  const std::uint64_t dims[] = {static_cast<std::uint64_t>(Config::dimension),
+                                sizeof(typename Config::scalar_type), s.particles().size(),
+                                s.particles().n_real};
+  h = fnv1a(reinterpret_cast<const char*>(dims), sizeof(dims), h);
+  const auto hh = s.policy().kernel.h();
+  return fnv1a(reinterpret_cast<const char*>(&hh), sizeof(hh), h);
+}
+
+}  // namespace detail
+
+/// Writes the complete dynamic state of `s` (particles, accelerations, velocity gradients,
+/// correction and deformation matrices, volumes and sigma/rho^2 as the last pass left them,
+/// neighbour-build positions, shielding weights, events,
+/// time, step, water pressure, damping, the loading schedule's balance time) to `path`
+/// atomically (temporary name, then rename). Format: magic "IKSPHCK1", format version, a
+/// fingerprint of the configuration type, dimension, scalar size, particle counts and h, the
+/// payload size, the payload, and its FNV-1a 64 checksum. A checkpoint is meant for the same
+/// build of the same program: it stores raw values, not a portable encoding.
+template <class Config>
+void write_checkpoint(const stepper<Config>& s, const std::filesystem::path& path) {
+  detail::byte_writer payload;
+  detail::checkpoint_access<Config>::write(s, payload);
+  const std::vector<char>& p = payload.bytes();
+  detail::byte_writer head;
+  for (char c : detail::checkpoint_magic) head.put(c);
+  head.put(detail::checkpoint_version);
+  head.put(detail::checkpoint_fingerprint(s));
+  head.put(static_cast<std::uint64_t>(p.size()));
+  const std::uint64_t sum = detail::fnv1a(p.data(), p.size());
+  const std::vector<char>& h = head.bytes();
+  std::string out(h.size() + p.size() + sizeof(sum), '\0');
+  std::memcpy(out.data(), h.data(), h.size());
+  if (!p.empty()) std::memcpy(out.data() + h.size(), p.data(), p.size());
+  std::memcpy(out.data() + h.size() + p.size(), &sum, sizeof(sum));
+  io::write_file_atomic(path, out);
+}
+
+/// Restores the state written by write_checkpoint into `s`, a stepper constructed from the same
+/// scene and policies as the one that wrote it (same particle counts and configuration), so that
+/// running on gives bit-identical results to the uninterrupted run. Throws std::runtime_error,
+/// naming the file and the reason, for a missing, truncated, corrupt (checksum), foreign (magic),
+/// newer (version) or mismatched (fingerprint, particle count) file; `s` is unchanged then.
+template <class Config>
+void read_checkpoint(stepper<Config>& s, const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("checkpoint '" + name + "' cannot be opened");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t head = sizeof(detail::checkpoint_magic) + 4 + 8 + 8;
+  if (bytes.size() < head + 8)
+    throw std::runtime_error("checkpoint '" + name + "' is truncated (" +
+                             std::to_string(bytes.size()) + " bytes)");
+  if (std::memcmp(bytes.data(), detail::checkpoint_magic, sizeof(detail::checkpoint_magic)) != 0)
+    throw std::runtime_error("checkpoint '" + name + "' is not an iksph checkpoint (bad magic)");
+  detail::byte_reader hr(bytes, name);
+  for (std::size_t k = 0; k < sizeof(detail::checkpoint_magic); ++k) (void)hr.get<char>();
+  if (const auto v = hr.get<std::uint32_t>(); v != detail::checkpoint_version)
+    throw std::runtime_error("checkpoint '" + name + "' has format version " + std::to_string(v) +
+                             "; this build reads version " +
+                             std::to_string(detail::checkpoint_version));
+  if (hr.get<std::uint64_t>() != detail::checkpoint_fingerprint(s))
+    throw std::runtime_error("checkpoint '" + name +
+                             "' was written by a different configuration or scene (fingerprint "
+                             "of the Config type, dimension, particle counts and h differs)");
+  const auto size = hr.get<std::uint64_t>();
+  if (bytes.size() != head + size + 8)
+    throw std::runtime_error("checkpoint '" + name + "' is truncated or has trailing bytes (" +
+                             std::to_string(bytes.size()) + " bytes, header says " +
+                             std::to_string(head + size + 8) + ")");
+  const std::string payload = bytes.substr(head, size);
+  std::uint64_t sum = 0;
+  std::memcpy(&sum, bytes.data() + head + size, sizeof(sum));
+  if (sum != detail::fnv1a(payload.data(), payload.size()))
+    throw std::runtime_error("checkpoint '" + name + "' is corrupt (checksum mismatch)");
+  detail::byte_reader r(payload, name);
+  auto backup = s;  // keep s unchanged if the payload does not fit
+  try {
+    detail::checkpoint_access<Config>::read(s, r);
+    if (!r.done()) throw std::runtime_error("checkpoint '" + name + "' has unread payload bytes");
+  } catch (...) {
+    s = std::move(backup);
+    throw;
+  }
+}
+
+}  // namespace iksph
