@@ -27,7 +27,7 @@
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/block.hpp"
 #include "iksph/scene/fracture_network.hpp"
-#include "iksph/search/neighbour_list.hpp"
+#include "iksph/base/neighbour_list.hpp"
 
 namespace bench {
 

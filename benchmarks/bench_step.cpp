@@ -73,7 +73,7 @@ typename iksph::stepper<Config>::policies policies_of(double h) {
       .kernel = typename Config::kernel(h),
       .eos =
           [] {
-            if constexpr (iksph::stepper<Config>::has_energy)
+            if constexpr (Config::eos::uses_energy)
               // Hugoniot coefficients of the order of a rock's (as in tests/unit/test_eos.cpp).
               return iksph::mie_grueneisen<double>({.rho0 = rock.density,
                                                     .a0 = rock.bulk_modulus(),

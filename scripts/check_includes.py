@@ -28,9 +28,7 @@ FLOOR = {
     "drive": 3, "analysis": 3, "scene": 3, "io": 3,
 }
 # Policy folders that may use another policy folder's headers (and why).
-POLICY_USES = {
-    ("interaction", "loading"): "the failed-neighbour rule reads the water pressure model",
-}
+POLICY_USES = {}
 INCLUDE = re.compile(r'^\s*#\s*include\s+[<"]iksph/([^">]+)[">]')
 
 

@@ -95,6 +95,17 @@ foreach(_mode IN ITEMS find_package add_subdirectory)
   set_tests_properties(package/${_mode} PROPERTIES LABELS package TIMEOUT 600)
 endforeach()
 
+# --- The floors of include/iksph (docs/architecture.md): no include upwards, no cycles ----------
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME package/include_floors
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_includes.py"
+            "${PROJECT_SOURCE_DIR}/include")
+  set_tests_properties(package/include_floors PROPERTIES LABELS package TIMEOUT 60)
+else()
+  message(WARNING "iksph: no Python 3 interpreter; the include-floor check is not registered")
+endif()
+
 # --- Further groups with their own CMakeLists.txt (e.g. must-not-compile tests) -----------------
 file(GLOB _iksph_test_subdirs CONFIGURE_DEPENDS LIST_DIRECTORIES false
      "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")

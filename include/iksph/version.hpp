@@ -4,7 +4,7 @@
 // CMakeLists.txt parses the three lines below with a regex: keep the form
 // "#define IKSPH_VERSION_<PART> <integer>".
 #define IKSPH_VERSION_MAJOR 0
-#define IKSPH_VERSION_MINOR 1
+#define IKSPH_VERSION_MINOR 2
 #define IKSPH_VERSION_PATCH 0
 
 /// Version as one integer, MAJOR * 10000 + MINOR * 100 + PATCH, for `#if`.

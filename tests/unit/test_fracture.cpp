@@ -385,12 +385,15 @@ TEST_CASE("loading_schedule: Pa/s ramps from the balance end time", "[fracture]"
   iksph::two_phase_loading<> l;
   l.schedule = s;
   CHECK(l.pressure(12, 7.0) == 0.5e6);  // balance time unknown: taken as now, no ramp yet
-  l.mark_balance_end(9, 1e-3);
+  l.update(9, 1e-3);
   CHECK(l.balance_time < 0);
-  l.mark_balance_end(10, tb);
+  CHECK(l.pressure() == 0);  // in the balance
+  l.update(10, tb);
   CHECK(l.balance_time == tb);
-  l.mark_balance_end(11, 1.0);
+  CHECK(l.pressure() == 0.5e6);
+  l.update(11, 1.0);
   CHECK(l.balance_time == tb);
+  CHECK(l.pressure() == l.pressure(11, 1.0));
   CHECK(std::abs(l.pressure(11, tb + 1e-3) - (0.5e6 + 2e6)) <= 4 * eps * 3e6);
 }
 

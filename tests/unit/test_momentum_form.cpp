@@ -42,8 +42,8 @@ static_assert(std::is_same_v<iksph::momentum_form_t<iksph::presets::elastic_soli
 static_assert(std::is_same_v<iksph::momentum_form_t<iksph::presets::two_phase_iksph<2>>,
                              iksph::symmetric_momentum>,
               "the 2P-IKSPH preset keeps the paper's (symmetric) momentum sum");
-static_assert(iksph::stepper<consistent>::has_difference);
-static_assert(!iksph::stepper<symmetric>::has_difference);
+static_assert(iksph::stepper<consistent>::momentum_type::difference);
+static_assert(!iksph::stepper<symmetric>::momentum_type::difference);
 
 const auto rock = iksph::elastic_material<double>::from_young(17e9, 0.14, 2600.0);
 constexpr double dx = 0.01, h = 1.3 * dx;

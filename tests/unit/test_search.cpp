@@ -17,7 +17,7 @@
 #include "iksph/search/brute_force.hpp"
 #include "iksph/search/cell_list.hpp"
 #include "iksph/search/concept.hpp"
-#include "iksph/search/neighbour_list.hpp"
+#include "iksph/base/neighbour_list.hpp"
 
 namespace {
 

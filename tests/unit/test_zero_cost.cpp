@@ -91,26 +91,23 @@ static_assert(sizeof(policies_of<stateless_search>) ==
 static_assert(sizeof(policies_of<with_viscosity>) ==
               sizeof(only_state_with_viscosity<with_viscosity>));
 
-// Disabled slots are compiled out of the stepper: no per-particle artificial-stress tensors and
-// no viscous-heating or energy integration for the all-off preset. The stepper has no public
-// accessor for those buffers, so this is proven through its compile-time flags, which guard
-// every allocation of them (`if constexpr (has_artificial_stress) r_.assign(...)`,
-// `if constexpr (has_energy && has_viscosity) heat_.assign(...)`). Two costs remain and are
-// not "off": the stepper object always declares the (then empty) vectors r_ and heat_, and
+// Disabled slots are compiled out of the stepper: a pair term whose slot is off is not in the
+// stepper's tuple of terms (so it owns no per-particle array and costs no call in the pair loop),
+// and the engine's compile-time switches guard the remaining arrays (`has_heat`: the heating
+// array, `has_b`: B, `has_energy`: the energy integration). One cost remains and is not "off":
 // particle_set always stores the specific energy e (8 bytes per particle) whatever the EOS.
-using all_off = iksph::stepper<base2>;
-static_assert(!all_off::has_energy);
-static_assert(!all_off::has_viscosity);
-static_assert(!all_off::has_artificial_stress);
-static_assert(!all_off::has_correction);
-static_assert(!all_off::has_boundary);
-static_assert(!all_off::has_hourglass);
-static_assert(iksph::stepper<with_energy>::has_energy);
-static_assert(!iksph::stepper<with_energy>::has_viscosity);
-static_assert(iksph::stepper<everything_on>::has_energy);
-static_assert(iksph::stepper<everything_on>::has_viscosity);
-static_assert(iksph::stepper<everything_on>::has_artificial_stress);
-static_assert(iksph::stepper<everything_on>::has_correction);
+template <class C>
+using terms_of = typename iksph::stepper<C>::terms_type;
+using all_off = iksph::engine<base2>;
+static_assert(std::tuple_size_v<terms_of<base2>> == 0);
+static_assert(!all_off::has_energy && !all_off::has_heat && !all_off::has_b);
+static_assert(!all_off::has_correction && !all_off::has_states);
+static_assert(iksph::engine<with_energy>::has_energy);
+static_assert(!iksph::engine<with_energy>::has_heat);  // energy, but no term heats
+static_assert(std::tuple_size_v<terms_of<with_viscosity>> == 1);
+static_assert(std::tuple_size_v<terms_of<everything_on>> == 2);  // artificial stress, viscosity
+static_assert(iksph::engine<everything_on>::has_energy && iksph::engine<everything_on>::has_heat);
+static_assert(iksph::engine<everything_on>::has_correction && iksph::engine<everything_on>::has_b);
 
 }  // namespace
 

@@ -54,6 +54,17 @@ struct particle_set {
   std::size_t n_real = 0;           ///< number of integrated particles
 
   [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
+
+  /// Visits every per-particle field by name (base/hooks.hpp), for checkpoints; `n_real` is
+  /// fixed when the set is built and not visited.
+  template <class V>
+  void fields(V& vis) {
+    visit(*this, vis);
+  }
+  template <class V>
+  void fields(V& vis) const {
+    visit(*this, vis);
+  }
   [[nodiscard]] std::size_t boundary_count() const noexcept { return size() - n_real; }
 
   /// Appends one particle at rest, stress free, at density `rho0`.
@@ -153,6 +164,14 @@ struct particle_set {
             "particle_set: 'fixed' must be a combination of fix_bits in [0, 7] (particle " +
             std::to_string(i) + ")");
     }
+  }
+
+ private:
+  template <class Self, class V>
+  static void visit(Self& s, V& vis) {
+    vis("x", s.x), vis("v", s.v), vis("mass", s.mass), vis("rho", s.rho), vis("p", s.p);
+    vis("tau", s.tau), vis("tau_zz", s.tau_zz), vis("e", s.e), vis("fixed", s.fixed);
+    vis("state", s.state), vis("x0", s.x0);
   }
 };
 

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "iksph/boundary/concept.hpp"
 #include "iksph/base/particles.hpp"
 #include "iksph/base/types.hpp"
+#include "iksph/boundary/concept.hpp"
 
 namespace iksph {
 

@@ -2,17 +2,21 @@
 #pragma once
 
 #include <concepts>
+#include <tuple>
+#include <type_traits>
 
-#include "iksph/boundary/concept.hpp"
+#include "iksph/base/pair_term.hpp"
 #include "iksph/base/particles.hpp"
+#include "iksph/boundary/concept.hpp"
 #include "iksph/correction/concept.hpp"
 #include "iksph/eos/concept.hpp"
 #include "iksph/fracture/concept.hpp"
-#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/hourglass/concept.hpp"
 #include "iksph/integrate/concept.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/kernel/concept.hpp"
 #include "iksph/loading/concept.hpp"
+#include "iksph/loading/discrimination.hpp"
 #include "iksph/momentum/forms.hpp"
 #include "iksph/search/concept.hpp"
 #include "iksph/stabilisation/concept.hpp"
@@ -21,11 +25,27 @@
 
 namespace iksph {
 
+/// Config::pair_terms (a std::tuple of user pair terms, base/pair_term.hpp) when the Config
+/// names one, else std::tuple<>.
+template <class C>
+struct pair_terms_of {
+  using type = std::tuple<>;
+};
+template <class C>
+  requires requires { typename C::pair_terms; }
+struct pair_terms_of<C> {
+  using type = typename C::pair_terms;
+};
+template <class C>
+using pair_terms_t = typename pair_terms_of<C>::type;
+
 /// A configuration is a struct of named aliases (see presets/elastic_solid.hpp):
 ///   scalar_type, dimension, kernel, eos, stress_model, viscosity,
 ///   artificial_stress, correction, hourglass, fracture, pair_rule, fluid_loading,
 ///   neighbour_search, integrator, boundary; optionally momentum (symmetric_momentum when
-///   absent, momentum/forms.hpp).
+///   absent, momentum/forms.hpp), discrimination (flood_discrimination when absent,
+///   loading/discrimination.hpp) and pair_terms (a std::tuple of the Config's own pair terms,
+///   base/pair_term.hpp; none when absent). The presets name every slot.
 /// Derive from a preset and override one slot:
 ///   struct mine : presets::elastic_solid<2> { using kernel = wendland_c2<2>; };
 /// `check_config<C>()` states each requirement with a message naming the
@@ -70,12 +90,26 @@ consteval bool check_config() {
   static_assert(std::default_initializable<typename C::fracture>,
                 "Config::fracture must be default constructible (stepper<Config>::policies "
                 "default-initialises it)");
-  static_assert(PairRule<typename C::pair_rule>,
-                "Config::pair_rule must model iksph::PairRule (iksph/interaction/pair_rule.hpp)");
+  static_assert(FailedNeighbourRule<typename C::pair_rule>,
+                "Config::pair_rule (the failed-neighbour slot) must model "
+                "iksph::FailedNeighbourRule (iksph/interaction/pair_rule.hpp)");
   static_assert(FluidLoading<typename C::fluid_loading>,
                 "Config::fluid_loading must model iksph::FluidLoading (iksph/loading/concept.hpp)");
+  static_assert(std::is_same_v<typename C::fluid_loading::scalar_type, S>,
+                "Config::fluid_loading must have the Config's scalar_type");
+  static_assert(
+      Discrimination<discrimination_t<C>>,
+      "Config::discrimination must model iksph::Discrimination (iksph/loading/discrimination.hpp)");
   static_assert(MomentumForm<momentum_form_t<C>>,
                 "Config::momentum must model iksph::MomentumForm (iksph/momentum/forms.hpp)");
+  static_assert(
+      !(momentum_form_t<C>::difference && (C::fracture::enabled || C::fluid_loading::enabled)),
+      "Config::momentum = difference_momentum is supported only without fracture and "
+      "fluid loading (momentum/forms.hpp)");
+  static_assert([]<class... T>(std::tuple<T...>*) { return (PairTerm<T> && ...); }(
+                    static_cast<pair_terms_t<C>*>(nullptr)),
+                "Config::pair_terms must be a std::tuple of types modelling iksph::PairTerm "
+                "(iksph/base/pair_term.hpp)");
   return true;
 }
 

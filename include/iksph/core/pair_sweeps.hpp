@@ -10,9 +10,9 @@
 #include <span>
 #include <vector>
 
-#include "iksph/base/types.hpp"
+#include "iksph/base/neighbour_list.hpp"
 #include "iksph/base/openmp.hpp"
-#include "iksph/search/neighbour_list.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph::detail {
 
@@ -166,14 +166,14 @@ bool damaged_velocity_gradient(const sweep_arrays<Scalar, Dim>& p, std::size_t i
 }
 
 /// Momentum sum of a clean row: dv_i/dt = sum_j m_j ((s_i + s_j) - Pi_ij I) g_ij dx with the
-/// cached g_ij; `heat` gets sum_j m_j Pi_ij v_ij . g_ij dx (0 without viscosity). `Viscosity`
-/// is the policy, `h`, `c` as in the stepper.
-template <class Viscosity, int Dim, class Scalar, class G>
+/// cached g_ij; `heat` gets sum_j m_j Pi_ij v_ij . g_ij dx (0 without viscosity). `Viscous` is a
+/// pair term with `viscous_pi(vr, r2, rho_bar)` (base/pair_term.hpp), or one whose `enabled` is
+/// false.
+template <class Viscous, int Dim, class Scalar, class G>
 [[nodiscard]] vector_t<Scalar, Dim> clean_momentum(const sweep_arrays<Scalar, Dim>& p,
                                                    std::size_t i, const index_type* row,
                                                    std::size_t len, const G* g_row,
-                                                   const Viscosity& visc, Scalar h, Scalar c,
-                                                   Scalar& heat) {
+                                                   const Viscous& visc, Scalar& heat) {
   Scalar xi[Dim], vi[Dim], si[Dim * Dim];
   for (int d = 0; d < Dim; ++d) xi[d] = p.x[Dim * i + d], vi[d] = p.v[Dim * i + d];
   for (int k = 0; k < Dim * Dim; ++k) si[k] = p.s[Dim * Dim * i + k];
@@ -187,13 +187,13 @@ template <class Viscosity, int Dim, class Scalar, class G>
     for (int r = 0; r < Dim; ++r)
       for (int k = 0; k < Dim; ++k)
         f[r] += (si[r + Dim * k] + p.s[Dim * Dim * j + r + Dim * k]) * gw[k];
-    if constexpr (Viscosity::enabled) {
+    if constexpr (Viscous::enabled) {
       Scalar vr = 0, r2 = 0, vg = 0;
       for (int d = 0; d < Dim; ++d) {
         const Scalar vij = vi[d] - p.v[Dim * j + d];
         vr += vij * dx[d], r2 += dx[d] * dx[d], vg += vij * gw[d];
       }
-      const Scalar pi = visc.pi(vr, r2, h, c, Scalar(0.5) * (rho_i + p.rho[j]));
+      const Scalar pi = visc.viscous_pi(vr, r2, Scalar(0.5) * (rho_i + p.rho[j]));
       for (int d = 0; d < Dim; ++d) f[d] -= pi * gw[d];
       hs += p.mass[j] * pi * vg;
     }

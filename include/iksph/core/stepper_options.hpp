@@ -19,6 +19,10 @@ struct stepper_options {
   /// Radius of the water particle discrimination (paper Sect. 4.2: twice the
   /// particle spacing), as a multiple of the spacing dx = (m/rho0)^(1/Dim).
   Scalar discrimination_factor = 2;
+  /// Clean rows (no failed neighbour, no cut pair) take the branch-free sweeps of
+  /// core/pair_sweeps.hpp; false sends every row through the general loop (same results to
+  /// round-off: tests/unit/test_fast_path.cpp; slower).
+  bool clean_sweeps = true;
   /// Body force per unit mass (gravity), m/s^2.
   vector_t<Scalar, Dim> body_force = vector_t<Scalar, Dim>::Zero();
 

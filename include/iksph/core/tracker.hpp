@@ -7,11 +7,12 @@
 #include <utility>
 #include <vector>
 
-#include "iksph/base/particles.hpp"
+#include "iksph/base/neighbour_list.hpp"
 #include "iksph/base/openmp.hpp"
+#include "iksph/base/particles.hpp"
 #include "iksph/base/principal.hpp"
 #include "iksph/base/state.hpp"
-#include "iksph/search/neighbour_list.hpp"
+#include "iksph/loading/discrimination.hpp"
 
 namespace iksph::detail {
 
@@ -37,11 +38,12 @@ class fracture_tracker {
   }
 
   /// Applies `criterion` to every intact real particle (flags in parallel,
-  /// events in index order so the log is deterministic), then floods water
-  /// along damage. Returns true when any state changed.
-  template <class Criterion>
+  /// events in index order so the log is deterministic), then lets `disc` turn damaged particles
+  /// into water. Returns true when any state changed.
+  template <class Criterion, class Disc>
   bool check_failures(particles_type& ps, const neighbour_list& nl, const Criterion& criterion,
-                      Scalar flood_radius, std::size_t step, Scalar time, Scalar pressure) {
+                      Disc& disc, Scalar flood_radius, std::size_t step, Scalar time,
+                      Scalar pressure) {
     const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps.n_real);
     mode_.assign(ps.n_real, static_cast<std::uint8_t>(failure_mode::none));
     IKSPH_OMP_PARALLEL_FOR
@@ -64,49 +66,25 @@ class fracture_tracker {
       events_.push_back({step, time, pressure, static_cast<index_type>(i), ps.x[i], kind});
       fresh_.push_back(static_cast<index_type>(i));
     }
-    const bool flooded = flood(ps, nl, flood_radius, fresh_, step, time, pressure);
+    const bool flooded = flood(ps, nl, disc, flood_radius, fresh_, step, time, pressure);
     return !fresh_.empty() || flooded;
   }
 
-  /// Water particle discrimination (paper Sect. 4.2): a damaged particle
-  /// within `radius` of a water particle becomes water, repeated until
-  /// nothing changes. `seeds` are damaged particles to start from (all
-  /// damaged particles when empty and `all` is true). Returns true if any
-  /// particle became water.
-  bool flood(particles_type& ps, const neighbour_list& nl, Scalar radius,
+  /// Water particle discrimination by the model `disc` (loading/discrimination.hpp), starting
+  /// from the damaged particles `seeds` (every damaged particle when `all`); each particle it
+  /// wets becomes water at once, stress free, with a `wetted` event. Returns true if any did.
+  template <class Disc>
+  bool flood(particles_type& ps, const neighbour_list& nl, Disc& disc, Scalar radius,
              const std::vector<index_type>& seeds, std::size_t step, Scalar time, Scalar pressure,
              bool all = false) {
-    const auto water = static_cast<std::uint8_t>(particle_state::water);
-    const auto damaged = static_cast<std::uint8_t>(particle_state::damaged);
-    const Scalar r2 = radius * radius;
-    queue_.clear();
-    auto touches_water = [&](index_type i) {
-      for (const index_type j : nl(i))
-        if (j < ps.n_real && ps.state[j] == water && (ps.x[j] - ps.x[i]).squaredNorm() < r2)
-          return true;
-      return false;
-    };
-    auto wet = [&](index_type i) {
-      ps.state[i] = water;
+    bool any = false;
+    disc.flood(discrimination_view<Dim, Scalar>{ps, nl, radius, seeds, all}, [&](index_type i) {
+      ps.state[i] = static_cast<std::uint8_t>(particle_state::water);
       clear_failed(ps, i);
       events_.push_back({step, time, pressure, i, ps.x[i], event_kind::wetted});
-      queue_.push_back(i);
-    };
-    if (all) {
-      for (std::size_t i = 0; i < ps.n_real; ++i)
-        if (ps.state[i] == damaged && touches_water(static_cast<index_type>(i)))
-          wet(static_cast<index_type>(i));
-    } else {
-      for (const index_type i : seeds)
-        if (ps.state[i] == damaged && touches_water(i)) wet(i);
-    }
-    for (std::size_t q = 0; q < queue_.size(); ++q) {
-      const index_type w = queue_[q];
-      for (const index_type j : nl(w))
-        if (j < ps.n_real && ps.state[j] == damaged && (ps.x[j] - ps.x[w]).squaredNorm() < r2)
-          wet(j);
-    }
-    return !queue_.empty();
+      any = true;
+    });
+    return any;
   }
 
   /// Per-pair weights of three-point shielding, aligned with nl.indices: 1 for an intact pair; a
@@ -145,16 +123,21 @@ class fracture_tracker {
     }
   }
 
-  /// Replaces the event log and the shielding weights (restart from a checkpoint).
-  void restore(std::vector<event_type> events, std::vector<std::uint8_t> weights) {
-    events_ = std::move(events);
-    w_ = std::move(weights);
+  /// The run-time state (base/hooks.hpp): the shielding weights and the event log, both of
+  /// varying length.
+  template <class V>
+  void fields(V& v) {
+    v("pair_weights", w_, true), v("events", events_, true);
+  }
+  template <class V>
+  void fields(V& v) const {
+    v("pair_weights", w_, true), v("events", events_, true);
   }
 
  private:
   std::vector<event_type> events_;
   std::vector<std::uint8_t> mode_, w_;
-  std::vector<index_type> fresh_, queue_;
+  std::vector<index_type> fresh_;
 };
 
 }  // namespace iksph::detail

@@ -10,6 +10,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <typeinfo>
 #include <vector>
 
@@ -67,14 +68,15 @@ class byte_reader {
   }
   /// Reads a vector whose length must be `expected` (or any length if expected == npos).
   template <class T>
-  void get_vector(std::vector<T>& v, std::size_t expected, const char* field) {
+  void get_vector(std::vector<T>& v, std::size_t expected, std::string_view field) {
     const auto n = get<std::uint64_t>();
     if (expected != static_cast<std::size_t>(-1) && n != expected)
-      throw std::runtime_error("checkpoint '" + name_ + "': field '" + field + "' has " +
-                               std::to_string(n) + " entries, the stepper expects " +
+      throw std::runtime_error("checkpoint '" + name_ + "': field '" + std::string(field) +
+                               "' has " + std::to_string(n) + " entries, the stepper expects " +
                                std::to_string(expected) + " (a different scene?)");
     if (n > (b_.size() - at_) / sizeof(T))  // also guards n * sizeof(T) against overflow
-      throw std::runtime_error("checkpoint '" + name_ + "' is truncated (field '" + field + "')");
+      throw std::runtime_error("checkpoint '" + name_ + "' is truncated (field '" +
+                               std::string(field) + "')");
     v.resize(n);
     if (n == 0) return;  // memcpy with the null data() of an empty vector is undefined
     std::memcpy(reinterpret_cast<char*>(v.data()), b_.data() + at_, n * sizeof(T));
@@ -92,73 +94,66 @@ class byte_reader {
   std::size_t at_ = 0;
 };
 
-/// The stepper's private state, for io/checkpoint.hpp only (a friend of stepper).
-template <class Config>
-struct checkpoint_access {
-  using st = stepper<Config>;
-  using event_type = typename st::event_type;
+template <class T>
+inline constexpr bool is_std_vector = false;
+template <class T, class A>
+inline constexpr bool is_std_vector<std::vector<T, A>> = true;
+template <class T>
+inline constexpr bool is_event_vector = false;
+template <class S, int D>
+inline constexpr bool is_event_vector<std::vector<fracture_event<S, D>>> = true;
 
-  static void write(const st& s, byte_writer& w) {
-    const auto& ps = s.ps_;
-    w.put_vector(ps.x), w.put_vector(ps.v), w.put_vector(ps.mass), w.put_vector(ps.rho);
-    w.put_vector(ps.p), w.put_vector(ps.tau), w.put_vector(ps.tau_zz), w.put_vector(ps.e);
-    w.put_vector(ps.fixed), w.put_vector(ps.state), w.put_vector(ps.x0);
-    w.put_vector(s.a_), w.put_vector(s.l_), w.put_vector(s.b_), w.put_vector(s.f_);
-    w.put_vector(s.heat_), w.put_vector(s.x_build_), w.put_vector(s.tracker_.pair_weights());
-    w.put_vector(s.vol_), w.put_vector(s.s_rho2_), w.put_vector(s.r_);
-    const auto& ev = s.tracker_.events();
-    w.put(static_cast<std::uint64_t>(ev.size()));
-    for (const auto& e : ev) {
-      w.put(static_cast<std::uint64_t>(e.step)), w.put(e.time), w.put(e.pressure);
-      w.put(e.particle), w.put(e.position), w.put(static_cast<std::int32_t>(e.kind));
+/// Saves the fields a stepper visits (stepper::visit_state, base/hooks.hpp), in their order.
+class state_writer {
+ public:
+  explicit state_writer(byte_writer& w) : w_(w) {}
+  template <class T>
+  void operator()(std::string_view, const T& v, bool = false) {
+    if constexpr (is_event_vector<T>) {
+      w_.put(static_cast<std::uint64_t>(v.size()));
+      for (const auto& e : v) {
+        w_.put(static_cast<std::uint64_t>(e.step)), w_.put(e.time), w_.put(e.pressure);
+        w_.put(e.particle), w_.put(e.position), w_.put(static_cast<std::int32_t>(e.kind));
+      }
+    } else if constexpr (is_std_vector<T>) {
+      w_.put_vector(v);
+    } else {
+      w_.put(v);
     }
-    w.put(s.t_), w.put(s.p_l_), w.put(static_cast<std::uint64_t>(s.step_));
-    w.put(static_cast<std::uint64_t>(s.rebuilds_)), w.put(s.pol_.integrator.damping());
-    if constexpr (requires { s.pol_.fluid_loading.balance_time; })
-      w.put(s.pol_.fluid_loading.balance_time);
   }
 
-  static void read(st& s, byte_reader& r) {
-    auto& ps = s.ps_;
-    const std::size_t n = ps.size(), nr = ps.n_real, any = static_cast<std::size_t>(-1);
-    r.get_vector(ps.x, n, "x"), r.get_vector(ps.v, n, "v"), r.get_vector(ps.mass, n, "mass");
-    r.get_vector(ps.rho, n, "rho"), r.get_vector(ps.p, n, "p"), r.get_vector(ps.tau, n, "tau");
-    r.get_vector(ps.tau_zz, ps.tau_zz.size(), "tau_zz"), r.get_vector(ps.e, ps.e.size(), "e");
-    r.get_vector(ps.fixed, n, "fixed"), r.get_vector(ps.state, n, "state");
-    r.get_vector(ps.x0, n, "x0"), r.get_vector(s.a_, nr, "a"), r.get_vector(s.l_, nr, "L");
-    r.get_vector(s.b_, s.b_.size(), "B"), r.get_vector(s.f_, s.f_.size(), "F");
-    r.get_vector(s.heat_, s.heat_.size(), "heat"), r.get_vector(s.x_build_, n, "x_build");
-    std::vector<std::uint8_t> w;
-    r.get_vector(w, any, "pair_weights");
-    // Derived per-particle data as the last pass left it (boundary particles' entries can lag
-    // their state by a half step, so they are stored, not recomputed).
-    r.get_vector(s.vol_, n, "volume"), r.get_vector(s.s_rho2_, n, "sigma_over_rho2");
-    r.get_vector(s.r_, s.r_.size(), "artificial_stress");
-    std::vector<event_type> ev(static_cast<std::size_t>(r.get<std::uint64_t>()));
-    for (auto& e : ev) {
-      e.step = static_cast<std::size_t>(r.get<std::uint64_t>());
-      e.time = r.get<decltype(e.time)>(), e.pressure = r.get<decltype(e.pressure)>();
-      e.particle = r.get<decltype(e.particle)>(), e.position = r.get<decltype(e.position)>();
-      e.kind = static_cast<decltype(e.kind)>(r.get<std::int32_t>());
+ private:
+  byte_writer& w_;
+};
+
+/// Restores them: a vector keeps the length the freshly built stepper gave it unless the field is
+/// marked resizable (shielding weights, events), so a checkpoint of another scene is refused.
+class state_reader {
+ public:
+  explicit state_reader(byte_reader& r) : r_(r) {}
+  template <class T>
+  void operator()(std::string_view name, T& v, bool resizable = false) {
+    if constexpr (is_event_vector<T>) {
+      v.resize(static_cast<std::size_t>(r_.get<std::uint64_t>()));
+      for (auto& e : v) {
+        e.step = static_cast<std::size_t>(r_.get<std::uint64_t>());
+        e.time = r_.get<decltype(e.time)>(), e.pressure = r_.get<decltype(e.pressure)>();
+        e.particle = r_.get<decltype(e.particle)>(), e.position = r_.get<decltype(e.position)>();
+        e.kind = static_cast<decltype(e.kind)>(r_.get<std::int32_t>());
+      }
+    } else if constexpr (is_std_vector<T>) {
+      r_.get_vector(v, resizable ? static_cast<std::size_t>(-1) : v.size(), name);
+    } else {
+      v = r_.get<T>();
     }
-    s.tracker_.restore(std::move(ev), std::move(w));
-    s.t_ = r.get<decltype(s.t_)>(), s.p_l_ = r.get<decltype(s.p_l_)>();
-    s.step_ = static_cast<std::size_t>(r.get<std::uint64_t>());
-    s.rebuilds_ = static_cast<std::size_t>(r.get<std::uint64_t>());
-    s.pol_.integrator.set_damping(r.get<typename st::scalar_type>());
-    if constexpr (requires { s.pol_.fluid_loading.balance_time; })
-      s.pol_.fluid_loading.balance_time = r.get<decltype(s.pol_.fluid_loading.balance_time)>();
-    // The neighbour list of the last build, from the positions it was built at.
-    const auto skin = s.opt_.skin_factor * s.h_;
-    s.pol_.search.build(std::span<const typename st::vector_type>(s.x_build_), nr,
-                        s.pol_.kernel.support() + skin, s.nl_);
-    s.cache_.valid = false;  // derived state: recomputed, not stored
-    s.refresh_clean();
   }
+
+ private:
+  byte_reader& r_;
 };
 
 inline constexpr char checkpoint_magic[8] = {'I', 'K', 'S', 'P', 'H', 'C', 'K', '1'};
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr std::uint32_t checkpoint_version = 2;  // 2: fields in stepper::visit_state order
 
 template <class Config>
 std::uint64_t checkpoint_fingerprint(const stepper<Config>& s) {
@@ -174,10 +169,10 @@ std::uint64_t checkpoint_fingerprint(const stepper<Config>& s) {
 
 }  // namespace detail
 
-/// Writes the complete dynamic state of `s` (particles, accelerations, velocity gradients,
-/// correction and deformation matrices, volumes and sigma/rho^2 as the last pass left them,
-/// neighbour-build positions, shielding weights, events,
-/// time, step, water pressure, damping, the loading schedule's balance time) to `path`
+/// Writes the complete dynamic state of `s` (every field `stepper::visit_state` visits: the
+/// particles, the workspace as the last pass left it, the pair terms' fields, shielding weights,
+/// events, time, step, and the policies' state such as the damping and the loading schedule's
+/// balance time) to `path`
 /// atomically (temporary name, then rename). Format: magic "IKSPHCK1", format version, a
 /// fingerprint of the configuration type, dimension, scalar size, particle counts and h, the
 /// payload size, the payload, and its FNV-1a 64 checksum. A checkpoint is meant for the same
@@ -185,7 +180,8 @@ std::uint64_t checkpoint_fingerprint(const stepper<Config>& s) {
 template <class Config>
 void write_checkpoint(const stepper<Config>& s, const std::filesystem::path& path) {
   detail::byte_writer payload;
-  detail::checkpoint_access<Config>::write(s, payload);
+  detail::state_writer writer(payload);
+  s.visit_state(writer);
   const std::vector<char>& p = payload.bytes();
   detail::byte_writer head;
   for (char c : detail::checkpoint_magic) head.put(c);
@@ -241,7 +237,9 @@ void read_checkpoint(stepper<Config>& s, const std::filesystem::path& path) {
   detail::byte_reader r(payload, name);
   auto backup = s;  // keep s unchanged if the payload does not fit
   try {
-    detail::checkpoint_access<Config>::read(s, r);
+    detail::state_reader reader(r);
+    s.visit_state(reader);
+    s.restored();
     if (!r.done()) throw std::runtime_error("checkpoint '" + name + "' has unread payload bytes");
   } catch (...) {
     s = std::move(backup);

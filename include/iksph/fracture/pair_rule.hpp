@@ -1,4 +1,5 @@
-// Forwarding header (iksph 0.x): moved to iksph/interaction/pair_rule.hpp; kept for one minor version.
+// Forwarding header (iksph 0.x): moved to iksph/interaction/pair_rule.hpp; kept for one minor
+// version.
 #pragma once
 
 #include "iksph/interaction/pair_rule.hpp"

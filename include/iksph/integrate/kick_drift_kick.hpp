@@ -47,6 +47,16 @@ struct kick_drift_kick {
     damping_ = gamma;
   }
 
+  /// The run-time state (base/hooks.hpp): the damping, which a driver may change between steps.
+  template <class V>
+  void fields(V& v) {
+    v("damping", damping_);
+  }
+  template <class V>
+  void fields(V& v) const {
+    v("damping", damping_);
+  }
+
  private:
   Scalar cfl_, damping_;
 };

@@ -1,33 +1,86 @@
-// The pair-rule slot: how the fracture marks gate a pair's kernel gradient (paper Eq. 12).
+// The failed-neighbour slot (Config::pair_rule): how failed neighbours and cut pairs enter both
+// pair passes (paper Eq. 6-9, 12, 13), and its three models.
 #pragma once
 
 #include <cmath>
 #include <concepts>
 #include <stdexcept>
 
+#include "iksph/base/bounded_inverse.hpp"
+#include "iksph/base/types.hpp"
+
 namespace iksph {
 
-/// A pair rule says how a pair i-j interacts once particles have failed.
-/// In every rule a failed base particle i (xi_i = 0) has no kernel gradient
-/// (paper Eq. 12), and a failed neighbour j enters the momentum sum of an
-/// intact i as a stress ghost: zero stress if damaged (dry crack face), the
-/// fluid-loading stress -p_l n n^T if water (paper Eq. 6-9).
+/// The ghost of a failed neighbour j (or, across a water-filled crack, of the cut pair i-j) in
+/// the momentum sum of an intact particle i: what a failed-neighbour rule's `ghost_force` reads.
+template <class Vector, class Tensor, class Scalar>
+struct ghost_pair {
+  const Tensor& si;  ///< sigma_i B_i / rho_i^2 (B = I without correction), as stored
+  const Tensor& bi;  ///< B_i: the correction, or C_i = (I - Mg_i)^-1 with moving ghosts, else I
+  const Vector& gw;  ///< grad_i W_ij
+  const Vector& dx;  ///< x_i - x_j, m
+  Scalar r2;         ///< |dx|^2, m^2
+  Scalar pressure;   ///< water pressure acting from j (0 for a dry damaged particle), Pa
+  Scalar rho_j;      ///< density of j, kg/m^3
+};
+
+/// The failed-neighbour slot (`Config::pair_rule`): how a failed (damaged or water) neighbour, or
+/// a pair cut by a crack, enters the velocity gradient and the momentum sum of an intact
+/// particle. In every rule a failed base particle i (xi_i = 0) has no kernel gradient (paper
+/// Eq. 12), and a failed neighbour j enters the momentum sum of an intact i as a stress ghost:
+/// zero stress if damaged (dry crack face), the water pressure if water (paper Eq. 6-9).
 ///
-/// Required, for `const P r` and scalar `h` (m):
-/// - `P::failed_in_velocity_gradient` (constexpr bool): whether failed
-///   neighbours (which do not move) enter the velocity gradient of intact i.
-/// - `P::shields` (constexpr bool): whether intact pairs are cut when a
-///   failed particle lies between them (per-pair weights kept by the stepper).
-/// - `r.shield_radius(h)` -> S: a failed particle k cuts the pair i-j when its
-///   distance to the segment x_i x_j is below this radius and it projects
-///   strictly inside the segment, m.
+/// Required, for `const P r`, scalar `h` (m), tensor `mg` and a `ghost_pair g`:
+/// - `P::failed_in_velocity_gradient` (bool): failed neighbours enter the velocity gradient of
+///   intact i (with their own velocity, zero: frozen ghosts; or, with `extrapolates`, moving);
+/// - `P::extrapolates` (bool): moving ghosts: failed neighbours (and cut pairs) enter with the
+///   velocity v_i + L_i (x_j - x_i); then `r.ghost_correction(mg)` -> tensor gives
+///   C_i from Mg_i = -sum_ghosts V_j g_ij dx dx^T, and C_i replaces B_i;
+/// - `P::shields` (bool): intact pairs are cut when a failed particle lies between them (per-
+///   pair weights kept by the engine, core/tracker.hpp); `r.shield_radius(h)` -> S: a failed
+///   particle k cuts the pair i-j when its distance to the segment x_i x_j is below this radius
+///   and it projects strictly inside the segment, m;
+/// - `P::loads_across_cut_pairs` (bool): a pair cut by a water particle still carries the water
+///   pressure as a ghost (moving ghosts: the crack's far face is not a neighbour any more);
+/// - `r.ghost_force(g)` -> vector: the acceleration per unit neighbour mass (f = m_j * it).
+/// A new rule is one header with these members: docs/writing-a-policy.md.
 template <class P>
-concept PairRule = requires(const P r, typename P::scalar_type h) {
+concept FailedNeighbourRule =
+    requires(const P r, typename P::scalar_type h,
+             const ghost_pair<vector_t<typename P::scalar_type, 2>,
+                              tensor_t<typename P::scalar_type, 2>, typename P::scalar_type>& g) {
   typename P::scalar_type;
   { P::failed_in_velocity_gradient } -> std::convertible_to<bool>;
+  { P::extrapolates } -> std::convertible_to<bool>;
   { P::shields } -> std::convertible_to<bool>;
+  { P::loads_across_cut_pairs } -> std::convertible_to<bool>;
   { r.shield_radius(h) } -> std::same_as<typename P::scalar_type>;
+  { r.ghost_force(g) } -> std::convertible_to<vector_t<typename P::scalar_type, 2>>;
 };
+
+/// The name of the slot's concept before it owned the ghost forces (iksph 0.1).
+template <class P>
+concept PairRule = FailedNeighbourRule<P>;
+
+/// The frozen ghost of the paper (Eq. 6-9): j carries the stress -p n n^T (n = dx / |dx|) in
+/// the usual pair sum (sigma_i/rho_i^2 + sigma_j/rho_j^2) grad W; a dry ghost carries zero.
+template <class Vector, class Tensor, class Scalar>
+[[nodiscard]] Vector frozen_ghost_force(const ghost_pair<Vector, Tensor, Scalar>& g) {
+  const Scalar q = g.pressure / (g.rho_j * g.rho_j);
+  return Vector(g.si * g.gw - (q / g.r2) * g.dx.dot(g.gw) * g.dx);
+}
+
+/// The moving ghost: i's own stress does no work on j (j's velocity is extrapolated from i), and
+/// the water pressure acts on i through the same corrected gradient C_i grad W as i's stress does
+/// on its intact neighbours: f = -p / rho_j^2 C_i grad W. At a flat face C_i = 2 I (the kernel
+/// sum is 1/2 there); on a curved face C_i corrects the kernel's reach around the curve (without
+/// it the load on a water-filled hole is 6-8% too strong, docs/validation.md). A dry ghost is a
+/// free surface.
+template <class Vector, class Tensor, class Scalar>
+[[nodiscard]] Vector moving_ghost_force(const ghost_pair<Vector, Tensor, Scalar>& g) {
+  const Scalar q = g.pressure / (g.rho_j * g.rho_j);
+  return Vector(-q * (g.bi * g.gw));
+}
 
 /// The paper's rule, dD_ij = xi_i dW_ij: only the base particle's mark gates
 /// the pair. Two intact particles on either side of a one-particle-wide
@@ -37,8 +90,14 @@ template <std::floating_point Scalar = double>
 struct paper_pair_rule {
   using scalar_type = Scalar;
   static constexpr bool failed_in_velocity_gradient = true;
+  static constexpr bool extrapolates = false;
   static constexpr bool shields = false;
+  static constexpr bool loads_across_cut_pairs = false;
   [[nodiscard]] constexpr Scalar shield_radius(Scalar) const noexcept { return 0; }
+  template <class G>
+  [[nodiscard]] auto ghost_force(const G& g) const {
+    return frozen_ghost_force(g);
+  }
 };
 
 /// An opening rule: three-point shielding (after Spheral's
@@ -51,13 +110,19 @@ template <std::floating_point Scalar = double>
 struct shielded_pair_rule {
   using scalar_type = Scalar;
   static constexpr bool failed_in_velocity_gradient = false;
+  static constexpr bool extrapolates = false;
   static constexpr bool shields = true;
+  static constexpr bool loads_across_cut_pairs = false;
 
   explicit shielded_pair_rule(Scalar radius_over_h = Scalar(0.45)) : k_(radius_over_h) {
     if (!(radius_over_h > 0 && radius_over_h < 2))
       throw std::invalid_argument("shielded_pair_rule: 'radius_over_h' must lie in (0, 2)");
   }
   [[nodiscard]] Scalar shield_radius(Scalar h) const noexcept { return k_ * h; }
+  template <class G>
+  [[nodiscard]] auto ghost_force(const G& g) const {
+    return frozen_ghost_force(g);
+  }
 
  private:
   Scalar k_;
@@ -77,28 +142,29 @@ template <std::floating_point Scalar = double, bool Shield = false>
 struct extrapolated_pair_rule {
   using scalar_type = Scalar;
   static constexpr bool failed_in_velocity_gradient = true;
-  static constexpr bool extrapolate_failed = true;
+  static constexpr bool extrapolates = true;
   static constexpr bool shields = Shield;
+  static constexpr bool loads_across_cut_pairs = true;
 
   explicit extrapolated_pair_rule(Scalar radius_over_h = Scalar(0.45)) : k_(radius_over_h) {
     if (!(radius_over_h > 0 && radius_over_h < 2))
       throw std::invalid_argument("extrapolated_pair_rule: 'radius_over_h' must lie in (0, 2)");
   }
   [[nodiscard]] Scalar shield_radius(Scalar h) const noexcept { return Shield ? k_ * h : 0; }
+  /// C_i = (I - Mg_i)^-1 with its eigenvalues clamped at 0.5 (base/bounded_inverse.hpp).
+  template <class Tensor>
+  [[nodiscard]] Tensor ghost_correction(const Tensor& mg) const {
+    return detail::bounded_inverse<Scalar, Tensor::RowsAtCompileTime>(Tensor::Identity() - mg,
+                                                                      Scalar(0.5));
+  }
+  template <class G>
+  [[nodiscard]] auto ghost_force(const G& g) const {
+    return moving_ghost_force(g);
+  }
 
  private:
   Scalar k_;
 };
-
-/// Whether pair rule P extrapolates the velocity of failed neighbours (optional member
-/// `P::extrapolate_failed`, false when absent).
-template <class P>
-inline constexpr bool extrapolates_failed = [] {
-  if constexpr (requires { P::extrapolate_failed; })
-    return static_cast<bool>(P::extrapolate_failed);
-  else
-    return false;
-}();
 
 static_assert(PairRule<paper_pair_rule<double>>);
 static_assert(PairRule<extrapolated_pair_rule<double>>);

@@ -45,10 +45,10 @@ struct loading_schedule {
   }
 };
 
-/// Paper Eq. 6-9: each water particle w loads each solid neighbour s with
-/// the stress -p_l n n^T, n = (x_s - x_w)/|x_s - x_w|, p_l from the schedule.
-/// The time at the end of the balance is recorded by `mark_balance_end`,
-/// which the stepper calls (needed for Pa/s rates).
+/// Paper Eq. 6-9: every water particle carries the pressure p_l of the schedule (infinite
+/// permeability, pressure control); how it loads its solid neighbours (the stress -p_l n n^T of
+/// the paper, or the moving-ghost load) is the failed-neighbour rule's. `update` records the time
+/// at the end of the balance (needed for Pa/s rates) and evaluates p_l for the step.
 template <std::floating_point Scalar = double>
 struct two_phase_loading {
   using scalar_type = Scalar;
@@ -57,12 +57,31 @@ struct two_phase_loading {
   loading_schedule<Scalar> schedule{};
   Scalar balance_time = -1;  ///< set when the balance ends, s
 
+  /// p_l at step n and time t (a pure function of the schedule and the balance time).
   [[nodiscard]] Scalar pressure(std::size_t n, Scalar t) const noexcept {
     return schedule.pressure(n, t, balance_time < 0 ? t : balance_time);
   }
-  void mark_balance_end(std::size_t n, Scalar t) noexcept {
+  void update(std::size_t n, Scalar t) noexcept {
     if (balance_time < 0 && n >= schedule.balance_steps) balance_time = t;
+    p_l_ = pressure(n, t);
   }
+  [[nodiscard]] Scalar pressure() const noexcept { return p_l_; }
+  template <class Vector>
+  [[nodiscard]] Scalar pressure_at(std::size_t, const Vector&) const noexcept {
+    return p_l_;
+  }
+  void validate() const { schedule.validate(); }
+  template <class V>
+  void fields(V& v) {
+    v("balance_time", balance_time), v("water_pressure", p_l_);
+  }
+  template <class V>
+  void fields(V& v) const {
+    v("balance_time", balance_time), v("water_pressure", p_l_);
+  }
+
+ private:
+  Scalar p_l_ = 0;
 };
 
 static_assert(FluidLoading<two_phase_loading<double>>);

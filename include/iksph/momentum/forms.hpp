@@ -3,12 +3,26 @@
 
 #include <concepts>
 
+#include "iksph/base/types.hpp"
+
 namespace iksph {
 
-/// What a momentum form provides: `difference`, true for the difference (consistent) sum.
+/// A momentum form owns the stress part of the momentum sum of a row (core/stepper.hpp). For
+/// `M m`, a tensor `sigma` (Pa), density `rho`, `const T* b` (B_i, or null), a row sum `M::row<V>`
+/// `sum` and a pair `p` (base/pair_term.hpp):
+/// - `M::difference` (bool): true for a form that is not antisymmetric (no free surface: the
+///   stepper refuses a particle set whose Shepard sum is below 0.8 somewhere, and particle
+///   states);
+/// - `M::clean_sweep` (bool): the stepper's clean-row sweep implements the form (only the
+///   symmetric one); else every row takes the general loop;
+/// - `M::particle_stress(sigma, rho, b)` -> T: what the stepper stores per particle as s_i;
+/// - `M::pair_stress(sum, p)` -> T: the pair stress that multiplies grad W (the pair terms add
+///   theirs); a form may instead accumulate into `sum`;
+/// - `M::finish(sum, rho_i, acc)`: adds what `sum` holds to the acceleration of the row.
 template <class M>
 concept MomentumForm = requires {
   { M::difference } -> std::convertible_to<bool>;
+  { M::clean_sweep } -> std::convertible_to<bool>;
 };
 
 /// dv_i/dt = sum_j m_j (sigma_i B_i / rho_i^2 + sigma_j B_j / rho_j^2) grad_i W_ij (the default,
@@ -18,6 +32,22 @@ concept MomentumForm = requires {
 /// from its edges, not on an irregular particle set (docs/stability.md, perturbed patch test).
 struct symmetric_momentum {
   static constexpr bool difference = false;
+  static constexpr bool clean_sweep = true;
+  template <class Vector>
+  struct row {};
+
+  template <class Tensor, class Scalar>
+  [[nodiscard]] static Tensor particle_stress(const Tensor& sigma, Scalar rho, const Tensor* b) {
+    Tensor s = sigma / (rho * rho);
+    if (b != nullptr) s = s * *b;
+    return s;
+  }
+  template <class Vector, class Pair>
+  [[nodiscard]] static auto pair_stress(row<Vector>&, const Pair& p) {
+    return typename Pair::tensor_type(p.si + p.sj);
+  }
+  template <class Vector, class Scalar>
+  static void finish(const row<Vector>&, Scalar, Vector&) {}
 };
 
 /// dv_i/dt = (1/rho_i) sum_j V_j (sigma_j - sigma_i) B_i grad_i W_ij. Zero for a uniform stress
@@ -34,6 +64,25 @@ struct symmetric_momentum {
 /// fracture slot are written for the symmetric sum.
 struct difference_momentum {
   static constexpr bool difference = true;
+  static constexpr bool clean_sweep = false;
+  template <class Vector>
+  struct row {
+    Vector sum = Vector::Zero();
+  };
+
+  template <class Tensor, class Scalar>
+  [[nodiscard]] static Tensor particle_stress(const Tensor& sigma, Scalar, const Tensor*) {
+    return sigma;  // B_i multiplies the kernel gradient in the pair sum
+  }
+  template <class Vector, class Pair>
+  [[nodiscard]] static auto pair_stress(row<Vector>& sum, const Pair& p) {
+    sum.sum.noalias() += p.vol_j * ((p.sj - p.si) * (p.bi * p.gw));
+    return Pair::tensor_type::Zero().eval();
+  }
+  template <class Vector, class Scalar>
+  static void finish(const row<Vector>& sum, Scalar rho_i, Vector& acc) {
+    acc += sum.sum / rho_i;
+  }
 };
 
 static_assert(MomentumForm<symmetric_momentum> && MomentumForm<difference_momentum>);

@@ -1,15 +1,18 @@
 // Ready-made configuration: an elastic SPH solid (no fracture, no water).
 #pragma once
 
+#include <tuple>
+
 #include "iksph/boundary/concept.hpp"
 #include "iksph/correction/concept.hpp"
 #include "iksph/eos/linear.hpp"
 #include "iksph/fracture/concept.hpp"
-#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/hourglass/concept.hpp"
 #include "iksph/integrate/kick_drift_kick.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/kernel/cubic_spline.hpp"
 #include "iksph/loading/concept.hpp"
+#include "iksph/loading/discrimination.hpp"
 #include "iksph/momentum/forms.hpp"
 #include "iksph/search/cell_list.hpp"
 #include "iksph/stabilisation/concept.hpp"
@@ -43,6 +46,8 @@ struct elastic_solid {
   using integrator = kick_drift_kick<Scalar>;
   using boundary = no_boundary;
   using momentum = symmetric_momentum;
+  using discrimination = flood_discrimination;
+  using pair_terms = std::tuple<>;
 };
 
 }  // namespace iksph::presets

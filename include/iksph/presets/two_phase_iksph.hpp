@@ -5,12 +5,14 @@
 #include "iksph/correction/concept.hpp"
 #include "iksph/eos/mie_grueneisen.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"
-#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/hourglass/concept.hpp"
 #include "iksph/integrate/kick_drift_kick.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/kernel/cubic_spline.hpp"
+#include "iksph/loading/discrimination.hpp"
 #include "iksph/loading/two_phase_loading.hpp"
 #include "iksph/momentum/forms.hpp"
+#include "iksph/presets/elastic_solid.hpp"
 #include "iksph/search/cell_list.hpp"
 #include "iksph/stabilisation/concept.hpp"
 #include "iksph/stress/jaumann_hypoelastic.hpp"
@@ -26,28 +28,21 @@ namespace iksph::presets {
 /// kick-drift-kick, confining stress through a boundary layer.
 ///   using method = iksph::presets::two_phase_iksph<2>;
 ///   iksph::stepper<method> s(particles, policies);
+/// It is elastic_solid with the slots it changes: the EOS, viscosity, fracture criterion, water
+/// loading and discrimination, and the confining layer (the kernel, stress model, search,
+/// integrator, pair rule and momentum form are elastic_solid's).
 /// Override a slot:
 ///   struct opening : iksph::presets::two_phase_iksph<2> {
 ///     using pair_rule = iksph::shielded_pair_rule<>;
 ///   };
 template <int Dim, class Scalar = double>
-struct two_phase_iksph {
-  using scalar_type = Scalar;
-  static constexpr int dimension = Dim;
-  using kernel = cubic_spline<Dim, Scalar>;
+struct two_phase_iksph : elastic_solid<Dim, Scalar> {
   using eos = mie_grueneisen<Scalar>;
-  using stress_model = jaumann_hypoelastic<Dim, Scalar>;
   using viscosity = monaghan_viscosity<Scalar>;
-  using artificial_stress = no_artificial_stress<Dim, Scalar>;
-  using correction = no_correction<Dim, Scalar>;
-  using hourglass = no_hourglass_control<Scalar>;
   using fracture = mohr_coulomb<Scalar>;
-  using pair_rule = paper_pair_rule<Scalar>;
   using fluid_loading = two_phase_loading<Scalar>;
-  using neighbour_search = cell_list<Dim, Scalar>;
-  using integrator = kick_drift_kick<Scalar>;
+  using discrimination = flood_discrimination;
   using boundary = stress_layer<Dim, Scalar>;
-  using momentum = symmetric_momentum;
 };
 
 }  // namespace iksph::presets

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "iksph/analytic/kirsch.hpp"
-#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/base/particles.hpp"
 #include "iksph/base/types.hpp"
+#include "iksph/boundary/stress_layer.hpp"
 
 namespace iksph::scene {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "iksph/base/particles.hpp"
-#include "iksph/base/types.hpp"
 #include "iksph/base/state.hpp"
+#include "iksph/base/types.hpp"
 
 namespace iksph::scene {
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/base/particles.hpp"
 #include "iksph/base/types.hpp"
+#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/scene/block.hpp"
 
 namespace iksph::scene {

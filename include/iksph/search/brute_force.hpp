@@ -5,9 +5,9 @@
 #include <cstddef>
 #include <span>
 
+#include "iksph/base/neighbour_list.hpp"
 #include "iksph/base/types.hpp"
 #include "iksph/search/concept.hpp"
-#include "iksph/search/neighbour_list.hpp"
 
 namespace iksph {
 

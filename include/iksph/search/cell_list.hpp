@@ -9,9 +9,9 @@
 #include <span>
 #include <vector>
 
+#include "iksph/base/neighbour_list.hpp"
 #include "iksph/base/types.hpp"
 #include "iksph/search/concept.hpp"
-#include "iksph/search/neighbour_list.hpp"
 
 namespace iksph {
 

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "iksph/base/neighbour_list.hpp"
 #include "iksph/base/types.hpp"
-#include "iksph/search/neighbour_list.hpp"
 
 namespace iksph {
 

@@ -2,7 +2,11 @@
 #pragma once
 
 #include <concepts>
+#include <stdexcept>
+#include <vector>
 
+#include "iksph/base/hooks.hpp"
+#include "iksph/base/pair_term.hpp"
 #include "iksph/base/types.hpp"
 
 namespace iksph {
@@ -18,8 +22,8 @@ namespace iksph {
 /// - `a.spacing(h)` -> S: the reference particle spacing dx of W(dx), m, given
 ///   the smoothing length h (m).
 ///
-/// Optional: `a.active()` -> bool. A policy that can be switched off at run time (the app's)
-/// returns false then, and the stepper's intact rows keep the sweep without the term.
+/// Optional (base/hooks.hpp): `a.active()` -> bool. A policy that can be switched off at run time
+/// (the app's) returns false then, and the stepper's intact rows keep the sweep without the term.
 template <class A>
 concept ArtificialStress = requires(const A a,
                                     const tensor_t<typename A::scalar_type, A::dimension> t,
@@ -43,6 +47,49 @@ struct no_artificial_stress {
   }
   [[nodiscard]] constexpr Scalar pair_factor(Scalar) const noexcept { return 0; }
   [[nodiscard]] constexpr Scalar spacing(Scalar h) const noexcept { return h; }
+};
+
+/// The pair term (base/pair_term.hpp) of an artificial-stress model A: it owns R_i per particle
+/// (prepared from sigma_i, rho_i whenever the stresses change) and adds f^n (R_i + R_j),
+/// f = W(r) / W(dx), to the pair stress. The stepper builds it from Config::artificial_stress.
+template <ArtificialStress A, class Kernel>
+struct artificial_stress_term {
+  using scalar_type = typename A::scalar_type;
+  using tensor_type = tensor_t<scalar_type, A::dimension>;
+  static constexpr bool enabled = A::enabled;
+
+  artificial_stress_term(const A& model, const Kernel& kernel) : model_(model), kernel_(kernel) {}
+  void setup(const term_setup<Kernel, scalar_type>& s) {
+    const scalar_type w_dx = kernel_.value(model_.spacing(s.h));
+    if (!(w_dx > 0))
+      throw std::invalid_argument(
+          "stepper: 'artificial_stress.spacing(h)' must lie inside the kernel support");
+    inv_w_dx_ = 1 / w_dx;
+    r_.assign(s.n_all, tensor_type::Zero());
+  }
+  void prepare(std::size_t i, const tensor_type& sigma, scalar_type rho) {
+    r_[i] = model_.particle_term(sigma, rho);
+  }
+  template <class Pair>
+  [[nodiscard]] tensor_type stress(const Pair& p) const {
+    return model_.pair_factor(kernel_.value(p.r) * inv_w_dx_) * (r_[p.i] + r_[p.j]);
+  }
+  [[nodiscard]] bool active() const { return policy_active(model_); }
+  template <class V>
+  void fields(V& v) {
+    v("artificial_stress", r_);
+  }
+  template <class V>
+  void fields(V& v) const {
+    v("artificial_stress", r_);
+  }
+  [[nodiscard]] const A& model() const noexcept { return model_; }
+
+ private:
+  A model_;
+  Kernel kernel_;
+  std::vector<tensor_type> r_;  // R_i, units of sigma / rho^2
+  scalar_type inv_w_dx_ = 0;
 };
 
 static_assert(ArtificialStress<no_artificial_stress<2>>);
