@@ -6,9 +6,10 @@
 #   - standalone: cmake -S app -B build/app (adds the library from .. and the tests in
 #     ../tests/app).
 # Options:
-#   IKSPH_APP_ALL_CONFIGURATIONS (ON): build all 8 configurations (kernel {cubic_spline,
-#     wendland_c2} x criterion {mohr_coulomb, rankine} x pair rule {paper, shielded}), one
-#     translation unit each; OFF builds only the 2P-IKSPH default (quick builds).
+#   IKSPH_APP_ALL_CONFIGURATIONS (ON): build every configuration of configurations.hpp (today 12:
+#     kernel {cubic_spline, wendland_c2} x criterion {mohr_coulomb, rankine} x pair rule {paper,
+#     shielded, moving}), one translation unit each; OFF builds only the 2P-IKSPH default
+#     (quick builds).
 cmake_minimum_required(VERSION 3.21...3.25)
 
 set(_iksph_app_standalone OFF)
@@ -47,33 +48,41 @@ endif()
 option(IKSPH_APP_ALL_CONFIGURATIONS
        "Build every kernel x criterion x pair-rule configuration into the iksph app" ON)
 
-set(_app_kernels "iksph::cubic_spline<2>")
-set(_app_criteria "iksph::mohr_coulomb<>")
-set(_app_rules "iksph::paper_pair_rule<>")
-if(IKSPH_APP_ALL_CONFIGURATIONS)
-  list(APPEND _app_kernels "iksph::wendland_c2<2>")
-  list(APPEND _app_criteria "iksph::rankine<>")
-  list(APPEND _app_rules "iksph::shielded_pair_rule<>" "iksph::extrapolated_pair_rule<double, true>")
+# The configurations: the product of the axes of configurations.hpp (kernels x criteria x
+# pair_rules), read from its three axis<...> lists; one translation unit each (instance_<K>.cpp
+# instantiates configuration<K>), so that -j builds them in parallel. dispatch.cpp checks the
+# count against the header. OFF: only configuration 0, the defaults.
+set(_app_table "${CMAKE_CURRENT_SOURCE_DIR}/configurations.hpp")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_app_table}")
+file(READ "${_app_table}" _app_table_text)
+set(_app_configurations 1)
+foreach(_axis IN ITEMS kernels criteria pair_rules)
+  if(NOT _app_table_text MATCHES "using ${_axis} = axis<([^<>;]*)>;")
+    message(FATAL_ERROR "${_app_table}: cannot read the list 'using ${_axis} = axis<...>;'")
+  endif()
+  string(REPLACE "," ";" _entries "${CMAKE_MATCH_1}")
+  list(LENGTH _entries _n_entries)
+  math(EXPR _app_configurations "${_app_configurations} * ${_n_entries}")
+endforeach()
+if(NOT IKSPH_APP_ALL_CONFIGURATIONS)
+  set(_app_configurations 1)
 endif()
 set(_app_instances "")
-set(_n 0)
-foreach(IKSPH_APP_KERNEL IN LISTS _app_kernels)
-  foreach(IKSPH_APP_CRITERION IN LISTS _app_criteria)
-    foreach(IKSPH_APP_RULE IN LISTS _app_rules)
-      set(_tu "${CMAKE_CURRENT_BINARY_DIR}/instances/instance_${_n}.cpp")
-      configure_file(instance.cpp.in "${_tu}" @ONLY)
-      list(APPEND _app_instances "${_tu}")
-      math(EXPR _n "${_n} + 1")
-    endforeach()
-  endforeach()
+math(EXPR _last "${_app_configurations} - 1")
+foreach(IKSPH_APP_CONFIGURATION RANGE ${_last})
+  set(_tu "${CMAKE_CURRENT_BINARY_DIR}/instances/instance_${IKSPH_APP_CONFIGURATION}.cpp")
+  configure_file(instance.cpp.in "${_tu}" @ONLY)
+  list(APPEND _app_instances "${_tu}")
 endforeach()
+message(STATUS "iksph app: ${_app_configurations} configuration(s), one translation unit each")
 
 add_executable(iksph_app
   main.cpp scene.cpp output.cpp dispatch.cpp ${_app_instances})
 set_target_properties(iksph_app PROPERTIES OUTPUT_NAME iksph)
 target_include_directories(iksph_app PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(iksph_app PRIVATE
-  IKSPH_APP_ALL_CONFIGURATIONS=$<BOOL:${IKSPH_APP_ALL_CONFIGURATIONS}>)
+  IKSPH_APP_ALL_CONFIGURATIONS=$<BOOL:${IKSPH_APP_ALL_CONFIGURATIONS}>
+  IKSPH_APP_CONFIGURATION_COUNT=${_app_configurations})
 target_link_libraries(iksph_app PRIVATE iksph::iksph tomlplusplus::tomlplusplus CLI11::CLI11)
 if(TARGET iksph_warnings)
   target_link_libraries(iksph_app PRIVATE iksph_warnings)

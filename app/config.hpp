@@ -1,14 +1,14 @@
-// The app's pre-built configurations: kernel x criterion x pair rule (compile time); viscosity,
-// artificial stress and damping are run-time parameters of the policies.
+// What one of the app's pre-built configurations is (app_config); which ones are built:
+// configurations.hpp (kernel x criterion x pair rule, compile time). Viscosity, artificial
+// stress and damping are run-time parameters of the policies.
 #pragma once
 
 #include <filesystem>
 
-#include "iksph/kernel/cubic_spline.hpp"
-#include "iksph/kernel/wendland_c2.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/stabilisation/gray_monaghan_swift.hpp"
 
+#include "configurations.hpp"
 #include "output.hpp"
 #include "scene.hpp"
 
@@ -44,13 +44,17 @@ struct switchable_artificial_stress {
 
 static_assert(iksph::ArtificialStress<switchable_artificial_stress>);
 
-/// 2P-IKSPH (presets::two_phase_iksph<2>) with the scene's kernel, criterion and pair rule.
-template <class Kernel, class Criterion, class PairRule>
+/// 2P-IKSPH (presets::two_phase_iksph<2>) with one entry of each axis of the app's table
+/// (configurations.hpp): the scene's kernel, criterion and pair rule.
+template <class KernelEntry, class CriterionEntry, class PairRuleEntry>
 struct app_config : iksph::presets::two_phase_iksph<2> {
-  using kernel = Kernel;
-  using fracture = Criterion;
-  using pair_rule = PairRule;
+  using kernel = typename KernelEntry::type;
+  using fracture = typename CriterionEntry::type;
+  using pair_rule = typename PairRuleEntry::type;
   using artificial_stress = switchable_artificial_stress;
+  /// The table's entries: how run_scene builds the criterion and the pair rule from the scene.
+  using fracture_entry = CriterionEntry;
+  using pair_rule_entry = PairRuleEntry;
 };
 
 /// How a run is driven from the command line.
@@ -68,7 +72,7 @@ struct run_outcome {
 };
 
 /// Builds the scene through `Config` and runs it (definition in run.hpp, instantiated once per
-/// built configuration).
+/// built configuration: `configuration<K>`, one generated translation unit each).
 template <class Config>
 run_outcome run_scene(const scene_spec& scene, const run_options& opt);
 

@@ -1,4 +1,9 @@
-// Maps a scene's [method] choices to one of the pre-built configurations.
+// Maps a scene's [method] choices to one of the pre-built configurations of configurations.hpp.
+#include <array>
+#include <cstddef>
+#include <string>
+#include <utility>
+
 #include "config.hpp"
 
 #ifndef IKSPH_APP_ALL_CONFIGURATIONS
@@ -8,41 +13,38 @@
 namespace iksph_app {
 namespace {
 
-template <class Kernel, class Criterion>
-run_outcome with_rule(const scene_spec& s, const run_options& o) {
-  if (s.pair_rule == pair_rule_choice::paper)
-    return run_scene<app_config<Kernel, Criterion, iksph::paper_pair_rule<>>>(s, o);
-  if (s.pair_rule == pair_rule_choice::moving)
-    return run_scene<app_config<Kernel, Criterion, iksph::extrapolated_pair_rule<double, true>>>(s,
-                                                                                                 o);
-  return run_scene<app_config<Kernel, Criterion, iksph::shielded_pair_rule<>>>(s, o);
-}
+/// The configurations this binary holds: all of the table, or only configuration 0 (the
+/// defaults) with IKSPH_APP_ALL_CONFIGURATIONS=OFF.
+constexpr std::size_t built_count = IKSPH_APP_ALL_CONFIGURATIONS ? configuration_count : 1;
 
-template <class Kernel>
-run_outcome with_criterion(const scene_spec& s, const run_options& o) {
-  if (s.criterion == criterion_choice::mohr_coulomb)
-    return with_rule<Kernel, iksph::mohr_coulomb<>>(s, o);
-  return with_rule<Kernel, iksph::rankine<>>(s, o);
+#ifdef IKSPH_APP_CONFIGURATION_COUNT
+static_assert(built_count == IKSPH_APP_CONFIGURATION_COUNT,
+              "app/CMakeLists.txt generated another number of instance translation units than "
+              "configurations.hpp holds: keep each axis on one using-declaration");
+#endif
+
+using run_function = run_outcome (*)(const scene_spec&, const run_options&);
+
+/// run_scene<configuration<K>> for every built K (each instantiated in its own unit).
+template <std::size_t... K>
+constexpr std::array<run_function, sizeof...(K)> runs_of(std::index_sequence<K...>) {
+  return {&run_scene<configuration<K>>...};
 }
+constexpr auto runs = runs_of(std::make_index_sequence<built_count>{});
 
 }  // namespace
 
 run_outcome dispatch(const scene_spec& s, const run_options& o) {
-#if IKSPH_APP_ALL_CONFIGURATIONS
-  if (s.kernel == kernel_choice::cubic_spline) return with_criterion<iksph::cubic_spline<2>>(s, o);
-  return with_criterion<iksph::wendland_c2<2>>(s, o);
-#else
-  if (s.kernel != kernel_choice::cubic_spline || s.criterion != criterion_choice::mohr_coulomb ||
-      s.pair_rule != pair_rule_choice::paper)
-    throw scene_error(
-        s.file.string() +
-        ": field 'method': this iksph was built with "
-        "IKSPH_APP_ALL_CONFIGURATIONS=OFF and runs only kernel = \"cubic_spline\", "
-        "criterion = \"mohr_coulomb\", pair_rule = \"paper\"; allowed: that "
-        "configuration (rebuild with -DIKSPH_APP_ALL_CONFIGURATIONS=ON for the others)");
-  return run_scene<
-      app_config<iksph::cubic_spline<2>, iksph::mohr_coulomb<>, iksph::paper_pair_rule<>>>(s, o);
-#endif
+  const std::size_t k = configuration_index(s);
+  if (k >= built_count)
+    throw scene_error(s.file.string() +
+                      ": field 'method': this iksph was built with "
+                      "IKSPH_APP_ALL_CONFIGURATIONS=OFF and runs only kernel = \"" +
+                      kernels::name(0) + "\", criterion = \"" + criteria::name(0) +
+                      "\", pair_rule = \"" + pair_rules::name(0) +
+                      "\"; allowed: that configuration (rebuild with "
+                      "-DIKSPH_APP_ALL_CONFIGURATIONS=ON for the others)");
+  return runs[k](s, o);
 }
 
 }  // namespace iksph_app

@@ -80,7 +80,6 @@ template <class Config>
 run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   using st = iksph::stepper<Config>;
   using vec = iksph::vector_t<double, 2>;
-  const double pi = 3.14159265358979323846;
   const auto mat = iksph::elastic_material<>::from_young(sc.young, sc.poisson, sc.density);
   const double dx = sc.dx(), h = sc.smoothing * dx;
   auto blk = iksph::scene::make_block<2>(
@@ -113,16 +112,8 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
                             typename Config::integrator(sc.cfl, sc.damping)};
   pol.boundary = layer;
-  if constexpr (std::is_same_v<typename Config::fracture, iksph::rankine<>>)
-    pol.fracture = iksph::rankine<>(sc.tensile_strength);
-  else
-    pol.fracture = typename Config::fracture(sc.cohesion, sc.friction_angle_deg * pi / 180,
-                                             sc.tensile_strength);
-  if constexpr (std::is_same_v<typename Config::pair_rule, iksph::shielded_pair_rule<>>)
-    pol.pair_rule = iksph::shielded_pair_rule<>(sc.shield_radius);
-  if constexpr (std::is_same_v<typename Config::pair_rule,
-                               iksph::extrapolated_pair_rule<double, true>>)
-    pol.pair_rule = iksph::extrapolated_pair_rule<double, true>(sc.shield_radius);
+  pol.fracture = Config::fracture_entry::make(sc);    // the table's entry (configurations.hpp)
+  pol.pair_rule = Config::pair_rule_entry::make(sc);  // the table's entry (configurations.hpp)
   pol.viscosity.alpha = sc.viscosity_alpha;
   pol.viscosity.beta = sc.viscosity_beta;
   pol.viscosity.eta2 = sc.viscosity_eta2;

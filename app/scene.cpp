@@ -15,6 +15,8 @@
 
 #include <toml++/toml.h>
 
+#include "configurations.hpp"
+
 namespace iksph_app {
 namespace {
 
@@ -197,6 +199,15 @@ class table_reader {
     return v;
   }
 
+  /// One of the entries of `Axis` (configurations.hpp), by its name; the first is the default.
+  template <class Choice, class Axis>
+  Choice entry(std::string_view key) {
+    const std::vector<std::string> names(Axis::names.begin(), Axis::names.end());
+    const std::string v = choice(key, names, names.front());
+    return Choice(
+        static_cast<std::size_t>(std::find(names.begin(), names.end(), v) - names.begin()));
+  }
+
   /// A 2D point [x, y], m, each coordinate finite.
   point pair(std::string_view key, std::optional<point> def = std::nullopt) {
     const std::string allowed = "an array of two finite numbers [x, y] in m";
@@ -296,17 +307,9 @@ std::string read_text(const std::filesystem::path& file) {
 
 }  // namespace
 
-const char* to_string(kernel_choice k) {
-  return k == kernel_choice::cubic_spline ? "cubic_spline" : "wendland_c2";
-}
-const char* to_string(criterion_choice c) {
-  return c == criterion_choice::mohr_coulomb ? "mohr_coulomb" : "rankine";
-}
-const char* to_string(pair_rule_choice p) {
-  return p == pair_rule_choice::paper      ? "paper"
-         : p == pair_rule_choice::shielded ? "shielded"
-                                           : "moving";
-}
+const char* to_string(kernel_choice k) { return kernels::name(static_cast<std::size_t>(k)); }
+const char* to_string(criterion_choice c) { return criteria::name(static_cast<std::size_t>(c)); }
+const char* to_string(pair_rule_choice p) { return pair_rules::name(static_cast<std::size_t>(p)); }
 const char* to_string(rate_unit_choice u) {
   return u == rate_unit_choice::pascal_per_step ? "Pa/step" : "Pa/s";
 }
@@ -415,17 +418,9 @@ scene_spec read_scene(const std::filesystem::path& file) {
   {  // [method]
     const toml::table* t = sub_table(file, root, "method", false, "a table [method]");
     table_reader r(file, t, "method", table_line(t));
-    s.kernel = r.choice("kernel", {"cubic_spline", "wendland_c2"}, "cubic_spline") == "cubic_spline"
-                   ? kernel_choice::cubic_spline
-                   : kernel_choice::wendland_c2;
-    s.criterion =
-        r.choice("criterion", {"mohr_coulomb", "rankine"}, "mohr_coulomb") == "mohr_coulomb"
-            ? criterion_choice::mohr_coulomb
-            : criterion_choice::rankine;
-    const std::string rule = r.choice("pair_rule", {"paper", "shielded", "moving"}, "paper");
-    s.pair_rule = rule == "paper"      ? pair_rule_choice::paper
-                  : rule == "shielded" ? pair_rule_choice::shielded
-                                       : pair_rule_choice::moving;
+    s.kernel = r.entry<kernel_choice, kernels>("kernel");
+    s.criterion = r.entry<criterion_choice, criteria>("criterion");
+    s.pair_rule = r.entry<pair_rule_choice, pair_rules>("pair_rule");
     s.shield_radius = r.number("shield_radius", {0, 2, true, true, "h"}, 0.45);
     s.viscosity_alpha = r.number("viscosity_alpha", non_negative("", 10), 1.0);
     s.viscosity_beta = r.number("viscosity_beta", non_negative("", 10), 1.0);

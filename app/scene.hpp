@@ -18,13 +18,12 @@ class scene_error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Smoothing kernel (compile-time policy, one of the app's built configurations).
-enum class kernel_choice { cubic_spline, wendland_c2 };
-/// Fracture criterion.
-enum class criterion_choice { mohr_coulomb, rankine };
-/// Pair rule (paper: dD_ij = xi_i dW_ij; shielded: three-point shielding; moving: moving ghosts
-/// with shielding, iksph::extrapolated_pair_rule<double, true>).
-enum class pair_rule_choice { paper, shielded, moving };
+/// [method] kernel, criterion and pair_rule: compile-time policies, each the index of an entry
+/// of the app's table (configurations.hpp: the axes kernels, criteria, pair_rules), whose names
+/// are the scene's allowed values; 0, the first entry, is the default.
+enum class kernel_choice : std::size_t {};
+enum class criterion_choice : std::size_t {};
+enum class pair_rule_choice : std::size_t {};
 /// Unit of the loading rate.
 enum class rate_unit_choice { pascal_per_step, pascal_per_second };
 /// Kind of a fracture: hydraulic ones hold water at set-up, natural ones are dry.
@@ -69,10 +68,10 @@ struct scene_spec {
   double cohesion = 0, friction_angle_deg = 0, tensile_strength = 0;
   double gruneisen = 0, hugoniot_b = 0, hugoniot_c = 0;
   // [method]
-  kernel_choice kernel = kernel_choice::cubic_spline;
-  criterion_choice criterion = criterion_choice::mohr_coulomb;
-  pair_rule_choice pair_rule = pair_rule_choice::paper;
-  double shield_radius = 0.45;  ///< h (shielded pair rule)
+  kernel_choice kernel{};        ///< default: cubic_spline
+  criterion_choice criterion{};  ///< default: mohr_coulomb
+  pair_rule_choice pair_rule{};  ///< default: paper
+  double shield_radius = 0.45;   ///< h (shielded pair rule)
   double viscosity_alpha = 1, viscosity_beta = 1, viscosity_eta2 = 0.01;
   double artificial_stress = 0;  ///< epsilon; 0 = off
   int artificial_stress_exponent = 4;
@@ -129,7 +128,7 @@ void apply_resolution(scene_spec& s, int resolution);
 /// at set-up). Throws scene_error. Called by read_scene and apply_resolution.
 void validate_geometry(const scene_spec& s);
 
-/// Names used in files and messages.
+/// Names used in files and messages (kernel, criterion, pair rule: the table's names).
 const char* to_string(kernel_choice k);
 const char* to_string(criterion_choice c);
 const char* to_string(pair_rule_choice p);

@@ -38,7 +38,9 @@ get_filename_component(_fuzz_root "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
 # it (Debian's package: the shared libtomlplusplus, TOML_HEADER_ONLY=0).
 function(iksph_fuzz_target name header_only)
   add_executable(${name} ${ARGN} fuzz_scene.cpp "${_fuzz_root}/app/scene.cpp")
-  target_include_directories(${name} PRIVATE "${_fuzz_root}/app")
+  # scene.cpp reads the app's table (app/configurations.hpp), which names the library's policies.
+  target_include_directories(${name} PRIVATE "${_fuzz_root}/app" "${_fuzz_root}/include")
+  target_link_libraries(${name} PRIVATE Eigen3::Eigen)
   target_compile_features(${name} PRIVATE cxx_std_20)
   # After CMAKE_CXX_FLAGS_<CONFIG> on the command line: -UNDEBUG wins over Release's -DNDEBUG.
   target_compile_options(${name} PRIVATE -UNDEBUG -include

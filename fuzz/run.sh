@@ -36,6 +36,7 @@ flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undef
 compile() {  # compile SOURCE OBJECT
   local src="$1" obj="$2"
   if [[ ! -f "$obj" || "$src" -nt "$obj" || "$root/app/scene.hpp" -nt "$obj" ||
+        "$root/app/configurations.hpp" -nt "$obj" ||
         "$root/fuzz/toml_assert.hpp" -nt "$obj" ]]; then
     echo "run.sh: compiling $src"
     "$cxx" "${flags[@]}" -c "$src" -o "$obj"
