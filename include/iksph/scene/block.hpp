@@ -1,6 +1,7 @@
 // Scene building: lattice blocks with circular holes, confining layers, initial stress.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -12,9 +13,9 @@
 #include <vector>
 
 #include "iksph/analytic/kirsch.hpp"
-#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/base/particles.hpp"
 #include "iksph/base/types.hpp"
+#include "iksph/boundary/stress_layer.hpp"
 
 namespace iksph::scene {
 
@@ -137,11 +138,30 @@ template <int Dim, class Scalar = double>
     return b;
   }
 
+/// The number of boundary layers that covers a kernel support radius `support` (m) at lattice
+/// spacing `dx` (m): ceil(support / dx), a ratio within a tolerance (1e-9, or 16 machine epsilons
+/// where that is larger) above a whole number counted as that number. The tolerance absorbs the
+/// rounding of h = s dx and support = kappa h: at h = 1.5 dx, dx = 1/40 m, support / dx is
+/// 3.0000000000000004 (3 layers, not 4); at h = 1.3 dx (2.6 dx) it never matters. Throws
+/// std::invalid_argument unless both are finite and > 0 (and the count fits an int).
+template <class Scalar>
+int boundary_layers(Scalar support, Scalar dx) {
+  if (!(support > 0) || !std::isfinite(support))
+    throw std::invalid_argument("boundary_layers: 'support' must be finite and > 0 m");
+  if (!(dx > 0) || !std::isfinite(dx))
+    throw std::invalid_argument("boundary_layers: 'dx' must be finite and > 0 m");
+  const Scalar tol = std::max(Scalar(1e-9), 16 * std::numeric_limits<Scalar>::epsilon());
+  const Scalar n = std::ceil(support / dx - tol);
+  if (!(n < Scalar(std::numeric_limits<int>::max())))
+    throw std::invalid_argument("boundary_layers: 'support' / 'dx' is too large");
+  return n < 1 ? 1 : static_cast<int>(n);
+}
+
 /// Adds `layers` rows of boundary particles outside the chosen `sides` of the
 /// block (corners included where two chosen sides meet) and returns the
 /// stress_layer that holds them at `sigma_far` (Pa, tension positive),
-/// ramped over `ramp_steps`. Use layers >= support/dx (3 for h = 1.3 dx and a
-/// support of 2h). Call after all real particles are added, once. Throws
+/// ramped over `ramp_steps`. Use layers >= support/dx (boundary_layers: 3 for h =
+/// 1.3 dx and a support of 2h). Call after all real particles are added, once. Throws
 /// std::invalid_argument for layers outside [1, 16], a non-finite or asymmetric sigma_far,
 /// a real particle outside `b.domain` (e.g. a lattice perturbed by more than dx/2) or a
 /// hole touching a loaded side.

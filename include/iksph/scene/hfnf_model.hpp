@@ -1,0 +1,146 @@
+// The HF-NF model (paper Sect. 6.2) in one call: a lattice plate held by a confining stress
+// layer, with wells, hydraulic and natural fractures marked by the domain search, started from
+// the in-situ stress. Built the same way by the app, examples/cases/hfnf_case.hpp and the
+// benchmarks.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "iksph/base/particles.hpp"
+#include "iksph/base/types.hpp"
+#include "iksph/boundary/stress_layer.hpp"
+#include "iksph/scene/block.hpp"
+#include "iksph/scene/fracture_network.hpp"
+
+namespace iksph::scene {
+
+/// The initial stress of the real particles of an HF-NF model.
+enum class hfnf_initial_stress {
+  none,     ///< stress free (the confining layer ramps the load in: hfnf_model::ramp_steps)
+  uniform,  ///< the far field everywhere, sigma_zz = nu (sigma_xx + sigma_yy)
+  kirsch,   ///< the plane-strain Kirsch field around the (one) well: kirsch_field
+};
+
+/// Description of an HF-NF model: a rectangular plate on a square lattice, a fracture network,
+/// the confining stresses and the initial stress. The defaults are the paper's (METHOD.md's
+/// table): a 1 m x 1 m plate, rho0 = 2600 kg/m^3, nu = 0.14, 10/10 MPa, domain-search radius
+/// 0.6 dx, the in-situ stress set initially; `dx`, `network` and `support` (or `layers`) have
+/// to be given (paper_fracture_network() gives the paper's network).
+template <class Scalar = double>
+struct hfnf_model {
+  box<2, Scalar> plate{vector_t<Scalar, 2>(Scalar(-0.5), Scalar(-0.5)),
+                       vector_t<Scalar, 2>(Scalar(0.5), Scalar(0.5))};  ///< m
+  Scalar dx = 0;                           ///< lattice spacing, m (each side a whole number of dx)
+  Scalar density = 2600;                   ///< rho0, kg/m^3
+  fracture_network<Scalar> network;        ///< wells, hydraulic and natural fractures, m
+  Scalar search_radius_dx = Scalar(0.6);   ///< domain-search radius d / dx (paper Sect. 4.1)
+  Scalar point_spacing_dx = Scalar(0.25);  ///< search-point spacing / dx (below 1)
+  Scalar sigma_x = 10e6, sigma_y = 10e6;   ///< confining stresses, Pa, COMPRESSION positive
+  std::size_t ramp_steps = 0;              ///< the confining layer's ramp, steps (0: at once)
+  /// Rows of boundary particles outside each side; 0: boundary_layers(support, dx).
+  int layers = 0;
+  Scalar support = 0;  ///< kernel support radius, m (e.g. Config::kernel(h).support())
+  hfnf_initial_stress initial = hfnf_initial_stress::uniform;
+  Scalar poisson = Scalar(0.14);  ///< nu: sigma_zz of plane strain, and the Kirsch field
+
+  /// The far-field stress tensor, Pa, tension positive: diag(-sigma_x, -sigma_y).
+  [[nodiscard]] tensor_t<Scalar, 2> far_field() const {
+    tensor_t<Scalar, 2> far;
+    far << -sigma_x, 0, 0, -sigma_y;
+    return far;
+  }
+  /// The number of boundary layers build_hfnf puts outside each side.
+  [[nodiscard]] int layer_count() const {
+    return layers > 0 ? layers : boundary_layers(support, dx);
+  }
+};
+
+/// The paper's fracture network (Sect. 6.2): a well of radius `well_radius` at the origin, two
+/// hydraulic fractures along x from its wall to +-`hf_tip`, and two natural fractures of length
+/// `nf_length` centred at (+-`nf_centre`, 0), inclined at `theta_deg` degrees to the x axis. m.
+template <class Scalar = double>
+fracture_network<Scalar> paper_fracture_network(Scalar well_radius = Scalar(0.02),
+                                                Scalar hf_tip = Scalar(0.12),
+                                                Scalar nf_length = Scalar(0.2),
+                                                Scalar nf_centre = Scalar(0.25),
+                                                Scalar theta_deg = Scalar(50)) {
+  using vec = vector_t<Scalar, 2>;
+  const Scalar pi = Scalar(3.14159265358979323846), th = theta_deg * pi / 180;
+  fracture_network<Scalar> net;
+  net.wells.push_back({vec(0, 0), well_radius});
+  net.hydraulic.push_back({vec(well_radius, 0), vec(hf_tip, 0)});
+  net.hydraulic.push_back({vec(-well_radius, 0), vec(-hf_tip, 0)});
+  for (const Scalar side : {Scalar(1), Scalar(-1)}) {
+    const vec c(side * nf_centre, 0), d(std::cos(th), std::sin(th));
+    net.natural.push_back({c - Scalar(0.5) * nf_length * d, c + Scalar(0.5) * nf_length * d});
+  }
+  return net;
+}
+
+/// A built HF-NF model: what a stepper and the characteristic-load analysis need.
+template <class Scalar = double>
+struct hfnf_scene {
+  particle_set<2, Scalar> particles;    ///< real particles, then the boundary layer's
+  stress_layer<2, Scalar> boundary;     ///< the confining layer: the stepper's boundary policy
+  fracture_network<Scalar> network;     ///< the model's network (for analyse_interaction)
+  domain_marks marks;                   ///< what the domain search marked, per real particle
+  std::vector<vector_t<Scalar, 2>> x0;  ///< set-up positions of the real particles, m
+  Scalar dx = 0;                        ///< the lattice spacing, m
+  int layers = 0;                       ///< boundary layers outside each side
+};
+
+/// Builds the HF-NF model `m`: the lattice plate (make_block), the domain-search marks of the
+/// network (mark_domain: wells and hydraulic fractures water, natural fractures damaged), the
+/// confining stress layer on all sides (add_stress_layer with m.layer_count() layers, holding
+/// m.far_field(), ramped over m.ramp_steps; boundary densities rho0) and the initial stress of
+/// the real particles through `eos` (set_uniform_stress or set_stress_field with kirsch_field;
+/// `eos` is unused for hfnf_initial_stress::none). Throws std::invalid_argument naming the
+/// field for a bad description (and whatever the scene functions throw, e.g. a fracture outside
+/// the plate).
+template <class Scalar, class Eos>
+hfnf_scene<Scalar> build_hfnf(const hfnf_model<Scalar>& m, const Eos& eos) {
+  using vec = vector_t<Scalar, 2>;
+  if (!(m.search_radius_dx > 0) || !std::isfinite(m.search_radius_dx))
+    throw std::invalid_argument("build_hfnf: 'search_radius_dx' must be finite and > 0");
+  if (!(m.point_spacing_dx > 0 && m.point_spacing_dx < 1))
+    throw std::invalid_argument("build_hfnf: 'point_spacing_dx' must lie in (0, 1)");
+  if (!std::isfinite(m.sigma_x) || !std::isfinite(m.sigma_y))
+    throw std::invalid_argument("build_hfnf: 'sigma_x' and 'sigma_y' must be finite Pa");
+  if (m.layers < 0) throw std::invalid_argument("build_hfnf: 'layers' must be >= 0 (0: support)");
+  if (m.initial == hfnf_initial_stress::kirsch && m.network.wells.size() != 1)
+    throw std::invalid_argument(
+        "build_hfnf: 'initial' = kirsch needs exactly one well in 'network', it has " +
+        std::to_string(m.network.wells.size()));
+  if (m.initial != hfnf_initial_stress::none && !(m.poisson > -1 && m.poisson < Scalar(0.5)))
+    throw std::invalid_argument("build_hfnf: 'poisson' must lie in (-1, 0.5)");
+  const Scalar dx = m.dx;
+  auto blk = make_block<2, Scalar>(m.plate, dx, m.density);
+  const int layers = m.layer_count();  // after make_block has checked dx
+  hfnf_scene<Scalar> out;
+  out.network = m.network;
+  out.marks =
+      mark_domain(blk.particles, out.network, m.search_radius_dx * dx, m.point_spacing_dx * dx);
+  out.x0.assign(blk.particles.x.begin(),
+                blk.particles.x.begin() + std::ptrdiff_t(blk.particles.n_real));
+  const tensor_t<Scalar, 2> far = m.far_field();
+  out.boundary = add_stress_layer(blk, all_sides, layers, far, m.ramp_steps);
+  if (m.initial == hfnf_initial_stress::kirsch) {
+    const auto& w = out.network.wells[0];
+    set_stress_field(blk.particles, eos,
+                     kirsch_field<Scalar>{vec(w.centre), w.radius, far, m.poisson});
+  } else if (m.initial == hfnf_initial_stress::uniform) {
+    set_uniform_stress(blk.particles, eos, far, -m.poisson * (m.sigma_x + m.sigma_y));
+  }
+  out.particles = std::move(blk.particles);
+  out.dx = dx;
+  out.layers = layers;
+  return out;
+}
+
+}  // namespace iksph::scene
