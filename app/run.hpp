@@ -17,12 +17,11 @@
 #include <omp.h>
 #endif
 
+#include "iksph/analysis/characteristic_loads.hpp"
 #include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
-#include "iksph/analysis/characteristic_loads.hpp"
 #include "iksph/io/csv.hpp"
-#include "iksph/scene/block.hpp"
-#include "iksph/scene/fracture_network.hpp"
+#include "iksph/scene/hfnf_model.hpp"
 
 #include "config.hpp"
 #include "output.hpp"
@@ -74,45 +73,50 @@ history_row make_history(const Stepper& s) {
   return r;
 }
 
+/// The scene's HF-NF model (plate, network, confining stress, initial stress) for
+/// iksph::scene::build_hfnf; `support` is the kernel's support radius, m.
+inline iksph::scene::hfnf_model<> model_of(const scene_spec& sc, double support) {
+  using vec = iksph::vector_t<double, 2>;
+  iksph::scene::hfnf_model<> m;
+  m.plate = {vec(sc.lower[0], sc.lower[1]), vec(sc.upper[0], sc.upper[1])};
+  m.dx = sc.dx();
+  m.density = sc.density;
+  for (const auto& w : sc.wells)
+    m.network.wells.push_back({vec(w.centre[0], w.centre[1]), w.radius});
+  for (const auto& f : sc.fractures)
+    (f.kind == fracture_kind::hydraulic ? m.network.hydraulic : m.network.natural)
+        .push_back({vec(f.from[0], f.from[1]), vec(f.to[0], f.to[1])});
+  m.search_radius_dx = sc.search_radius;
+  m.sigma_x = sc.sigma_x;
+  m.sigma_y = sc.sigma_y;
+  m.ramp_steps = sc.ramp_steps;
+  m.support = support;
+  m.initial = !sc.initial_stress ? iksph::scene::hfnf_initial_stress::none
+              : sc.initial_field == initial_field_choice::kirsch
+                  ? iksph::scene::hfnf_initial_stress::kirsch
+                  : iksph::scene::hfnf_initial_stress::uniform;
+  m.poisson = sc.poisson;
+  return m;
+}
+
 }  // namespace detail
 
 template <class Config>
 run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   using st = iksph::stepper<Config>;
-  using vec = iksph::vector_t<double, 2>;
   const double pi = 3.14159265358979323846;
   const auto mat = iksph::elastic_material<>::from_young(sc.young, sc.poisson, sc.density);
   const double dx = sc.dx(), h = sc.smoothing * dx;
-  auto blk = iksph::scene::make_block<2>(
-      {vec(sc.lower[0], sc.lower[1]), vec(sc.upper[0], sc.upper[1])}, dx, sc.density);
-  iksph::scene::fracture_network<> net;
-  for (const auto& w : sc.wells) net.wells.push_back({vec(w.centre[0], w.centre[1]), w.radius});
-  for (const auto& f : sc.fractures)
-    (f.kind == fracture_kind::hydraulic ? net.hydraulic : net.natural)
-        .push_back({vec(f.from[0], f.from[1]), vec(f.to[0], f.to[1])});
-  const auto marks =
-      iksph::scene::mark_domain(blk.particles, net, sc.search_radius * dx, 0.25 * dx);
-  const std::vector<vec> x0(blk.particles.x.begin(),
-                            blk.particles.x.begin() + std::ptrdiff_t(blk.particles.n_real));
-  iksph::tensor_t<double, 2> far;
-  far << -sc.sigma_x, 0, 0, -sc.sigma_y;
   const typename Config::kernel kernel(h);
-  const int layers = static_cast<int>(std::ceil(kernel.support() / dx - 1e-9));
-  auto layer =
-      iksph::scene::add_stress_layer(blk, iksph::scene::all_sides, layers, far, sc.ramp_steps);
   const typename Config::eos eos(
       {sc.density, mat.bulk_modulus(), sc.hugoniot_b, sc.hugoniot_c, sc.gruneisen});
-  if (sc.initial_stress && sc.initial_field == initial_field_choice::kirsch)
-    iksph::scene::set_stress_field(
-        blk.particles, eos,
-        iksph::scene::kirsch_field<>{vec(sc.wells[0].centre[0], sc.wells[0].centre[1]),
-                                     sc.wells[0].radius, far, sc.poisson});
-  else if (sc.initial_stress)
-    iksph::scene::set_uniform_stress(blk.particles, eos, far,
-                                     -sc.poisson * (sc.sigma_x + sc.sigma_y));
+  auto model = iksph::scene::build_hfnf(detail::model_of(sc, kernel.support()), eos);
+  const auto& net = model.network;
+  const auto& marks = model.marks;
+  const auto& x0 = model.x0;
   typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
                             typename Config::integrator(sc.cfl, sc.damping)};
-  pol.boundary = layer;
+  pol.boundary = model.boundary;
   if constexpr (std::is_same_v<typename Config::fracture, iksph::rankine<>>)
     pol.fracture = iksph::rankine<>(sc.tensile_strength);
   else
@@ -141,9 +145,9 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   so.discrimination_factor = sc.discrimination_radius;
 
   run_outcome out;
-  out.summary.particles = blk.particles.n_real;
-  out.summary.boundary_particles = blk.particles.boundary_count();
-  st s(std::move(blk.particles), pol, so);
+  out.summary.particles = model.particles.n_real;
+  out.summary.boundary_particles = model.particles.boundary_count();
+  st s(std::move(model.particles), pol, so);
   if (opt.check_only) return out;
 
   run_writer writer(sc, opt.output);

@@ -20,13 +20,13 @@
 #include <omp.h>
 #endif
 
-#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/base/material.hpp"
+#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/block.hpp"
-#include "iksph/scene/fracture_network.hpp"
+#include "iksph/scene/hfnf_model.hpp"
 #include "iksph/search/neighbour_list.hpp"
 
 namespace bench {
@@ -92,43 +92,34 @@ struct elastic_confined : iksph::presets::elastic_solid<2> {
 template <class Config>
 iksph::stepper<Config> paper_model(int cells) {
   using st = iksph::stepper<Config>;
-  using vec = iksph::vector_t<double, 2>;
-  const double pi = 3.14159265358979323846;
-  const double dx = 1.0 / cells, h = 1.3 * dx, th = 50 * pi / 180;
-  auto blk = iksph::scene::make_block<2>({vec(-0.5, -0.5), vec(0.5, 0.5)}, dx, rock.density);
-  iksph::scene::fracture_network<> net;
-  net.wells.push_back({vec(0, 0), 0.02});
-  net.hydraulic.push_back({vec(0.02, 0), vec(0.12, 0)});
-  net.hydraulic.push_back({vec(-0.02, 0), vec(-0.12, 0)});
-  for (const double side : {1.0, -1.0}) {
-    const vec c(side * 0.25, 0), d(std::cos(th), std::sin(th));
-    net.natural.push_back({c - 0.1 * d, c + 0.1 * d});
-  }
-  iksph::scene::mark_domain(blk.particles, net, 0.6 * dx, 0.25 * dx);
-  iksph::tensor_t<double, 2> far;
-  far << -10e6, 0, 0, -10e6;
+  const double dx = 1.0 / cells, h = 1.3 * dx;
   const auto kernel = typename Config::kernel(h);
-  const int layers = static_cast<int>(std::ceil(kernel.support() / dx));
-  auto layer = iksph::scene::add_stress_layer(blk, iksph::scene::all_sides, layers, far);
   const auto eos = [&] {
     if constexpr (std::is_same_v<typename Config::eos, iksph::mie_grueneisen<double>>)
       return typename Config::eos({rock.density, rock.bulk_modulus()});
     else
       return typename Config::eos(rock.bulk_modulus(), rock.density);
   }();
-  iksph::scene::set_uniform_stress(blk.particles, eos, far, -rock.poisson * 20e6);
+  iksph::scene::hfnf_model<> m;  // the paper's plate, 10/10 MPa, d = 0.6 dx, in-situ stress
+  m.dx = dx;
+  m.density = rock.density;
+  m.network = iksph::scene::paper_fracture_network<double>();
+  m.support = kernel.support();
+  m.poisson = rock.poisson;
+  auto model = iksph::scene::build_hfnf(m, eos);
   typename st::policies pol{kernel, eos, typename Config::stress_model(rock.shear_modulus()),
                             typename Config::integrator(0.3)};
-  pol.boundary = layer;
+  pol.boundary = model.boundary;
   if constexpr (requires { pol.fluid_loading.schedule; }) {
+    const double pi = 3.14159265358979323846;
     pol.fracture = typename Config::fracture(25e6, 45 * pi / 180, 25.5e6);
     pol.fluid_loading.schedule.balance_steps = 0;
     pol.fluid_loading.schedule.rate = 0;
     pol.fluid_loading.schedule.initial_pressure = 20e6;
   } else {
-    std::fill(blk.particles.state.begin(), blk.particles.state.end(), std::uint8_t(0));
+    std::fill(model.particles.state.begin(), model.particles.state.end(), std::uint8_t(0));
   }
-  return st(std::move(blk.particles), pol);
+  return st(std::move(model.particles), pol);
 }
 
 /// A `cells`^Dim lattice block of the rock, dx = 1 cm, with a random velocity field (each

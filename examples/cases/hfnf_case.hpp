@@ -7,12 +7,11 @@
 #include <cstddef>
 #include <vector>
 
+#include "iksph/analysis/characteristic_loads.hpp"
 #include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
-#include "iksph/analysis/characteristic_loads.hpp"
 #include "iksph/io/csv.hpp"
-#include "iksph/scene/block.hpp"
-#include "iksph/scene/fracture_network.hpp"
+#include "iksph/scene/hfnf_model.hpp"
 
 namespace iksph::cases {
 
@@ -49,41 +48,38 @@ hfnf_result<> run_hfnf(
     const hfnf_parameters& prm, Configure configure = [](typename stepper<Config>::policies&) {},
     std::vector<typename stepper<Config>::event_type>* log = nullptr) {
   using st = stepper<Config>;
-  using vec = vector_t<double, 2>;
   const double pi = 3.14159265358979323846;
   const auto mat = elastic_material<>::from_young(prm.young, prm.poisson, prm.density);
-  const double dx = 1.0 / prm.cells, h = 1.3 * dx, th = prm.theta_deg * pi / 180;
-  auto blk = scene::make_block<2>({vec(-0.5, -0.5), vec(0.5, 0.5)}, dx, mat.density);
-  scene::fracture_network<> net;
-  net.wells.push_back({vec(0, 0), prm.well_radius});
-  net.hydraulic.push_back({vec(prm.well_radius, 0), vec(prm.hf_tip, 0)});
-  net.hydraulic.push_back({vec(-prm.well_radius, 0), vec(-prm.hf_tip, 0)});
-  for (const double side : {1.0, -1.0}) {
-    const vec c(side * prm.nf_centre, 0), d(std::cos(th), std::sin(th));
-    net.natural.push_back({c - 0.5 * prm.nf_length * d, c + 0.5 * prm.nf_length * d});
-  }
-  const auto marks = scene::mark_domain(blk.particles, net, prm.search_radius_dx * dx, 0.25 * dx);
-  const std::vector<vec> x0(blk.particles.x.begin(),
-                            blk.particles.x.begin() + std::ptrdiff_t(blk.particles.n_real));
-  tensor_t<double, 2> far;
-  far << -prm.sx, 0, 0, -prm.sy;
+  const double dx = 1.0 / prm.cells, h = 1.3 * dx;
   const auto kernel = typename Config::kernel(h);
-  const int layers = static_cast<int>(std::ceil(kernel.support() / dx));
-  auto layer = scene::add_stress_layer(blk, scene::all_sides, layers, far,
-                                       prm.initial_stress ? 0 : prm.balance_steps / 2);
   const typename Config::eos eos({mat.density, mat.bulk_modulus()});
-  if (prm.initial_stress)
-    scene::set_uniform_stress(blk.particles, eos, far, -prm.poisson * (prm.sx + prm.sy));
+  scene::hfnf_model<> m;  // the paper's 1 m x 1 m plate
+  m.dx = dx;
+  m.density = mat.density;
+  m.network = scene::paper_fracture_network(prm.well_radius, prm.hf_tip, prm.nf_length,
+                                            prm.nf_centre, prm.theta_deg);
+  m.search_radius_dx = prm.search_radius_dx;
+  m.sigma_x = prm.sx;
+  m.sigma_y = prm.sy;
+  m.ramp_steps = prm.initial_stress ? 0 : prm.balance_steps / 2;
+  m.support = kernel.support();
+  m.initial =
+      prm.initial_stress ? scene::hfnf_initial_stress::uniform : scene::hfnf_initial_stress::none;
+  m.poisson = prm.poisson;
+  auto model = scene::build_hfnf(m, eos);
+  const auto& net = model.network;
+  const auto& marks = model.marks;
+  const auto& x0 = model.x0;
   typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
                             typename Config::integrator(prm.cfl)};
-  pol.boundary = layer;
+  pol.boundary = model.boundary;
   pol.fracture = typename Config::fracture(prm.cohesion, prm.friction_deg * pi / 180, prm.tensile);
   pol.fluid_loading.schedule.balance_steps = prm.balance_steps;
   pol.fluid_loading.schedule.rate = prm.rate;
   pol.fluid_loading.schedule.initial_pressure = prm.initial_pressure;
   configure(pol);
   const auto t0 = std::chrono::steady_clock::now();
-  st s(std::move(blk.particles), pol);
+  st s(std::move(model.particles), pol);
   hfnf_result<> res;
   res.particles = s.particles().n_real;
   std::size_t stop_at = prm.max_steps;
