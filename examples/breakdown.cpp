@@ -15,15 +15,12 @@
 // Exit code: 0 when every run breaks within 10% of the first-row closed form, 1 when not, 2 for a
 // bad command line.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -32,6 +29,7 @@
 #include "iksph/io/csv.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 
+#include "cases/args.hpp"
 #include "cases/breakdown_case.hpp"
 
 namespace {
@@ -67,17 +65,6 @@ constexpr const char* usage =
     "several minutes at a/dx = 8). Writes breakdown.csv and breakdown_failures.csv into\n"
     "$IKSPH_RESULTS_DIR (default results).\n";
 
-int bad_argument(const std::string& what) {
-  std::fprintf(stderr, "breakdown: %s\n%s", what.c_str(), usage);
-  return 2;
-}
-
-template <class T>
-bool parse(std::string_view v, T& out) {
-  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
-  return !v.empty() && ec == std::errc{} && end == v.data() + v.size();
-}
-
 struct run_spec {
   double smax, smin;
   bool mohr_coulomb, shielded;
@@ -103,24 +90,22 @@ int main(int argc, char** argv) try {
   bool rate_study = false;
   auto start = iksph::cases::breakdown_start::in_situ;
   auto layout = iksph::cases::breakdown_layout::rings;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const std::string_view val = i + 1 < argc ? argv[i + 1] : "";
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", usage);
-      return 0;
-    } else if (arg == "--rate-study") {
+  iksph::examples::arguments args("breakdown", usage, argc, argv);
+  while (args.next()) {
+    if (args.is_help()) {
+      return args.help();
+    } else if (args.is("--rate-study")) {
       rate_study = true;
-    } else if (arg == "--resolution") {
-      ++i;
-      if (!parse(val, resolution) || resolution < 4 || resolution > 32)
-        return bad_argument("--resolution '" + std::string(val) + "' is not an integer in [4, 32]");
-    } else if (arg == "--rate") {
-      ++i;
-      if (!parse(val, rate) || !(rate >= 100 && rate <= 1e6))
-        return bad_argument("--rate '" + std::string(val) + "' is not a number in [100, 1e6]");
-    } else if (arg == "--start") {
-      ++i;
+    } else if (args.is("--resolution")) {
+      const std::string_view val = args.value();
+      if (!iksph::examples::parse_number(val, resolution) || resolution < 4 || resolution > 32)
+        return args.bad("--resolution '" + std::string(val) + "' is not an integer in [4, 32]");
+    } else if (args.is("--rate")) {
+      const std::string_view val = args.value();
+      if (!iksph::examples::parse_number(val, rate) || !(rate >= 100 && rate <= 1e6))
+        return args.bad("--rate '" + std::string(val) + "' is not a number in [100, 1e6]");
+    } else if (args.is("--start")) {
+      const std::string_view val = args.value();
       if (val == "in-situ")
         start = iksph::cases::breakdown_start::in_situ;
       else if (val == "kirsch")
@@ -128,25 +113,20 @@ int main(int argc, char** argv) try {
       else if (val == "closed-form")
         start = iksph::cases::breakdown_start::closed_form_at_start;
       else
-        return bad_argument("--start '" + std::string(val) +
-                            "' is not in-situ, kirsch or closed-form");
-    } else if (arg == "--layout") {
-      ++i;
+        return args.bad("--start '" + std::string(val) + "' is not in-situ, kirsch or closed-form");
+    } else if (args.is("--layout")) {
+      const std::string_view val = args.value();
       if (val == "rings")
         layout = iksph::cases::breakdown_layout::rings;
       else if (val == "lattice")
         layout = iksph::cases::breakdown_layout::lattice;
       else
-        return bad_argument("--layout '" + std::string(val) + "' is not rings or lattice");
+        return args.bad("--layout '" + std::string(val) + "' is not rings or lattice");
     } else {
-      return bad_argument("unknown argument '" + std::string(arg) +
-                          "' (allowed: --resolution, --rate, --layout, --start, --rate-study, "
-                          "--help)");
+      return args.unknown("--resolution, --rate, --layout, --start, --rate-study, --help");
     }
   }
-  const char* env = std::getenv("IKSPH_RESULTS_DIR");
-  const std::filesystem::path dir = env && *env ? env : "results";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = iksph::examples::results_dir();
 
   iksph::cases::breakdown_parameters prm;  // the paper's rock, plate radius 4a
   prm.cells_per_radius = resolution;

@@ -12,9 +12,7 @@
 //   conservation.csv  step, |E - E(0)| / E(0) and |P - P(0)| / sum m|v| for both variants
 // Exit code: 0 when, after 10^4 steps, the energy error is below 0.5% and the momentum error below
 // 1e-12 (round-off) for both variants; 1 when not; 2 for a bad command line.
-#include <charconv>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -24,6 +22,7 @@
 #include "iksph/io/csv.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 
+#include "cases/args.hpp"
 #include "cases/conservation_case.hpp"
 
 namespace {
@@ -40,11 +39,6 @@ constexpr const char* usage =
     "  --resolution N  particles along each side of the block, integer in [8, 40] (default 20)\n"
     "Writes conservation.csv into $IKSPH_RESULTS_DIR (default results).\n";
 
-int bad_argument(const std::string& what) {
-  std::fprintf(stderr, "conservation: %s\n%s", what.c_str(), usage);
-  return 2;
-}
-
 // Prints the final state of one variant against the closed form; true when within tolerance.
 bool report(const char* name, const iksph::cases::conservation_result& r) {
   std::printf("%-14s %zu particles, %zu steps, %.1f s\n", name, r.particles, r.steps, r.seconds);
@@ -58,26 +52,20 @@ bool report(const char* name, const iksph::cases::conservation_result& r) {
 }  // namespace
 
 int main(int argc, char** argv) try {
+  iksph::examples::arguments args("conservation", usage, argc, argv);
   iksph::cases::conservation_parameters prm;  // the paper's rock, 20 x 20 particles
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", usage);
-      return 0;
-    } else if (arg == "--resolution") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), prm.cells);
-      if (v.empty() || ec != std::errc{} || end != v.data() + v.size() || prm.cells < 8 ||
-          prm.cells > 40)
-        return bad_argument("--resolution '" + std::string(v) + "' is not an integer in [8, 40]");
+  while (args.next()) {
+    if (args.is_help()) {
+      return args.help();
+    } else if (args.is("--resolution")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, prm.cells) || prm.cells < 8 || prm.cells > 40)
+        return args.bad("--resolution '" + std::string(v) + "' is not an integer in [8, 40]");
     } else {
-      return bad_argument("unknown argument '" + std::string(arg) +
-                          "' (allowed: --resolution, --help)");
+      return args.unknown("--resolution, --help");
     }
   }
-  const char* env = std::getenv("IKSPH_RESULTS_DIR");
-  const std::filesystem::path dir = env && *env ? env : "results";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = iksph::examples::results_dir();
 
   iksph::io::csv_table history({"step", "plain_energy_error", "plain_momentum_error",
                                 "corrected_energy_error", "corrected_momentum_error"});

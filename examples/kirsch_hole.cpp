@@ -11,10 +11,8 @@
 // (examples/kirsch_hole.py plots them.) Exit code: 0 when the relative L2 error is below 5% (and,
 // with --convergence, the error falls with resolution, at order > 0.5 from a/dx = 4 to 8), 1 when
 // not, 2 for a bad command line.
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <numbers>
@@ -26,6 +24,7 @@
 #include "iksph/io/csv.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 
+#include "cases/args.hpp"
 #include "cases/kirsch_case.hpp"
 
 namespace {
@@ -46,38 +45,28 @@ constexpr const char* usage =
     "Writes kirsch_hole.csv and kirsch_hole_summary.csv into $IKSPH_RESULTS_DIR (default "
     "results).\n";
 
-int bad_argument(const std::string& what) {
-  std::fprintf(stderr, "kirsch_hole: %s\n%s", what.c_str(), usage);
-  return 2;
-}
 }  // namespace
 
 int main(int argc, char** argv) try {
+  iksph::examples::arguments args("kirsch_hole", usage, argc, argv);
   int resolution = 8;
   bool convergence = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", usage);
-      return 0;
-    } else if (arg == "--convergence") {
+  while (args.next()) {
+    if (args.is_help()) {
+      return args.help();
+    } else if (args.is("--convergence")) {
       convergence = true;
-    } else if (arg == "--resolution") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), resolution);
-      if (v.empty() || ec != std::errc{} || end != v.data() + v.size() || resolution < 4 ||
-          resolution > 32)
-        return bad_argument("--resolution '" + std::string(v) + "' is not an integer in [4, 32]");
+    } else if (args.is("--resolution")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, resolution) || resolution < 4 || resolution > 32)
+        return args.bad("--resolution '" + std::string(v) + "' is not an integer in [4, 32]");
     } else {
-      return bad_argument("unknown argument '" + std::string(arg) +
-                          "' (allowed: --resolution, --convergence, --help)");
+      return args.unknown("--resolution, --convergence, --help");
     }
   }
   if (convergence && resolution != 8 && resolution != 16 && resolution != 32)
-    return bad_argument("--convergence needs --resolution 8, 16 or 32 (a/dx doubles from 4)");
-  const char* env = std::getenv("IKSPH_RESULTS_DIR");
-  const std::filesystem::path dir = env && *env ? env : "results";
-  std::filesystem::create_directories(dir);
+    return args.bad("--convergence needs --resolution 8, 16 or 32 (a/dx doubles from 4)");
+  const std::filesystem::path dir = iksph::examples::results_dir();
 
   iksph::cases::kirsch_parameters prm;  // the paper's rock, plate 0.8 m x 0.8 m
   iksph::io::csv_table summary({"a_over_dx", "dx_m", "radius_m", "particles", "steps", "seconds",

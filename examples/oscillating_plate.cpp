@@ -10,9 +10,7 @@
 //   oscillating_plate.csv          time and mean tip deflection, every step
 //   oscillating_plate_summary.csv  measured and thin-plate period, error, tolerance
 // Exit code: 0 when the period is within 5% of theory, 1 when not, 2 for a bad command line.
-#include <charconv>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -23,6 +21,7 @@
 #include "iksph/io/csv.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 
+#include "cases/args.hpp"
 #include "cases/plate_case.hpp"
 
 namespace {
@@ -44,32 +43,23 @@ constexpr const char* usage =
     "Writes oscillating_plate.csv and oscillating_plate_summary.csv into $IKSPH_RESULTS_DIR\n"
     "(default results).\n";
 
-int bad_argument(const std::string& what) {
-  std::fprintf(stderr, "oscillating_plate: %s\n%s", what.c_str(), usage);
-  return 2;
-}
 }  // namespace
 
 int main(int argc, char** argv) try {
+  iksph::examples::arguments args("oscillating_plate", usage, argc, argv);
   int cells = 12;  // as the test
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", usage);
-      return 0;
-    } else if (arg == "--resolution") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), cells);
-      if (v.empty() || ec != std::errc{} || end != v.data() + v.size() || cells < 4 || cells > 24)
-        return bad_argument("--resolution '" + std::string(v) + "' is not an integer in [4, 24]");
+  while (args.next()) {
+    if (args.is_help()) {
+      return args.help();
+    } else if (args.is("--resolution")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, cells) || cells < 4 || cells > 24)
+        return args.bad("--resolution '" + std::string(v) + "' is not an integer in [4, 24]");
     } else {
-      return bad_argument("unknown argument '" + std::string(arg) +
-                          "' (allowed: --resolution, --help)");
+      return args.unknown("--resolution, --help");
     }
   }
-  const char* env = std::getenv("IKSPH_RESULTS_DIR");
-  const std::filesystem::path dir = env && *env ? env : "results";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = iksph::examples::results_dir();
 
   iksph::cases::plate_parameters prm;
   prm.cells_across = cells;

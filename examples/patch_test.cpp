@@ -8,9 +8,7 @@
 // Writes $IKSPH_RESULTS_DIR/patch_test_<D>d.csv (default folder "results"): one row with the
 // measured errors, the tolerance and the run size. Exit code: 0 when the largest interior error
 // is below 1% of the far field, 1 when not, 2 for a bad command line.
-#include <charconv>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -20,6 +18,7 @@
 #include "iksph/io/csv.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 
+#include "cases/args.hpp"
 #include "cases/patch_case.hpp"
 
 namespace {
@@ -37,17 +36,6 @@ constexpr const char* usage =
     "  --resolution N  particles along each side: integer in [8, 64] in 2D (default 32),\n"
     "                  [8, 24] in 3D (default 14)\n"
     "Writes patch_test_<D>d.csv into $IKSPH_RESULTS_DIR (default results).\n";
-
-int bad_argument(const std::string& what) {
-  std::fprintf(stderr, "patch_test: %s\n%s", what.c_str(), usage);
-  return 2;
-}
-
-// Reads a whole decimal integer; false on anything else ("12x", "", "1e3").
-bool to_int(std::string_view text, int& out) {
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc{} && end == text.data() + text.size();
-}
 
 template <int D>
 int run(int cells, const std::filesystem::path& dir) {
@@ -81,35 +69,31 @@ int run(int cells, const std::filesystem::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) try {
+  iksph::examples::arguments args("patch_test", usage, argc, argv);
   int dim = 2, cells = 0;  // 0: the dimension's default
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", usage);
-      return 0;
-    } else if (arg == "--dim") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      if (!to_int(v, dim) || (dim != 2 && dim != 3))
-        return bad_argument("--dim '" + std::string(v) + "' is not 2 or 3");
-    } else if (arg == "--resolution") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      if (!to_int(v, cells) || cells < 1)
-        return bad_argument("--resolution '" + std::string(v) +
-                            "' is not an integer in [8, 64] (2D) or [8, 24] (3D)");
+  while (args.next()) {
+    if (args.is_help()) {
+      return args.help();
+    } else if (args.is("--dim")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, dim) || (dim != 2 && dim != 3))
+        return args.bad("--dim '" + std::string(v) + "' is not 2 or 3");
+    } else if (args.is("--resolution")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, cells) || cells < 1)
+        return args.bad("--resolution '" + std::string(v) +
+                        "' is not an integer in [8, 64] (2D) or [8, 24] (3D)");
     } else {
-      return bad_argument("unknown argument '" + std::string(arg) +
-                          "' (allowed: --dim, --resolution, --help)");
+      return args.unknown("--dim, --resolution, --help");
     }
   }
   const int max_cells = dim == 2 ? 64 : 24;
   if (cells == 0) cells = dim == 2 ? 32 : 14;  // as the tests
   if (cells < 8 || cells > max_cells)
-    return bad_argument("--resolution " + std::to_string(cells) + " is outside [8, " +
-                        std::to_string(max_cells) + "] for --dim " + std::to_string(dim));
+    return args.bad("--resolution " + std::to_string(cells) + " is outside [8, " +
+                    std::to_string(max_cells) + "] for --dim " + std::to_string(dim));
 
-  const char* env = std::getenv("IKSPH_RESULTS_DIR");
-  const std::filesystem::path dir = env && *env ? env : "results";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = iksph::examples::results_dir();
   return dim == 2 ? run<2>(cells, dir) : run<3>(cells, dir);
 } catch (const std::exception& e) {
   std::fprintf(stderr, "patch_test: error: %s\n", e.what());

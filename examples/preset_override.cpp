@@ -11,10 +11,11 @@
 // 2 for a bad command line.
 #include <cstdio>
 #include <exception>
-#include <string_view>
 #include <utility>
 
 #include <iksph/iksph.hpp>
+
+#include "cases/args.hpp"
 
 // ---- README snippet: begin ----
 using method = iksph::presets::two_phase_iksph<2>;  // the paper's 2P-IKSPH, pre-assembled
@@ -68,16 +69,12 @@ void run(const char* name) {
     std::printf("; no failure\n");
 }
 
+constexpr const char* usage =
+    "usage: preset_override [--help]\n  runs the 2P-IKSPH preset and an override\n";
+
 int main(int argc, char** argv) try {
-  if (argc > 1) {
-    const std::string_view arg = argv[1];
-    if (argc == 2 && (arg == "--help" || arg == "-h")) {
-      std::printf("usage: preset_override [--help]\n  runs the 2P-IKSPH preset and an override\n");
-      return 0;
-    }
-    std::fprintf(stderr, "preset_override: unknown argument (allowed: --help)\n");
-    return 2;
-  }
+  iksph::examples::arguments args("preset_override", usage, argc, argv);
+  if (args.next()) return args.is_help() ? args.help() : args.unknown("--help");
   run<method>("method");
   run<opening>("opening");
   return 0;

@@ -17,10 +17,8 @@
 //   pressurised_crack_summary.csv  one row per rule and resolution: errors, steps, run time
 // (examples/pressurised_crack.py plots the opening.) Exit code: 0 when the runs completed, 2 for
 // a bad command line, 1 on an error. This example reports; the assertions are in the test.
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -33,6 +31,7 @@
 #include "iksph/loading/two_phase_loading.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 
+#include "cases/args.hpp"
 #include "cases/crack_case.hpp"
 
 namespace {
@@ -60,38 +59,29 @@ constexpr const char* usage =
     "Writes pressurised_crack_{opening,stress,summary}.csv into $IKSPH_RESULTS_DIR (default "
     "results).\n";
 
-int bad_argument(const std::string& what) {
-  std::fprintf(stderr, "pressurised_crack: %s\n%s", what.c_str(), usage);
-  return 2;
-}
 }  // namespace
 
 int main(int argc, char** argv) try {
+  iksph::examples::arguments args("pressurised_crack", usage, argc, argv);
   int cells = 10;
   bool convergence = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", usage);
-      return 0;
-    } else if (arg == "--convergence") {
+  while (args.next()) {
+    if (args.is_help()) {
+      return args.help();
+    } else if (args.is("--convergence")) {
       convergence = true;
-    } else if (arg == "--cells-per-half-length") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), cells);
-      if (v.empty() || ec != std::errc{} || end != v.data() + v.size() || cells < 4 || cells > 40)
-        return bad_argument("--cells-per-half-length '" + std::string(v) +
-                            "' is not an integer in [4, 40]");
+    } else if (args.is("--cells-per-half-length")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, cells) || cells < 4 || cells > 40)
+        return args.bad("--cells-per-half-length '" + std::string(v) +
+                        "' is not an integer in [4, 40]");
     } else {
-      return bad_argument("unknown argument '" + std::string(arg) +
-                          "' (allowed: --cells-per-half-length, --convergence, --help)");
+      return args.unknown("--cells-per-half-length, --convergence, --help");
     }
   }
   if (convergence && cells % 2 != 0)
-    return bad_argument("--convergence needs an even --cells-per-half-length (it also runs N/2)");
-  const char* env = std::getenv("IKSPH_RESULTS_DIR");
-  const std::filesystem::path dir = env && *env ? env : "results";
-  std::filesystem::create_directories(dir);
+    return args.bad("--convergence needs an even --cells-per-half-length (it also runs N/2)");
+  const std::filesystem::path dir = iksph::examples::results_dir();
 
   iksph::cases::crack_parameters prm;  // the paper's rock and load, a = 5 cm, plate 0.4 m
   std::vector<int> resolutions;

@@ -10,10 +10,8 @@
 //   wave_speed_<D>d.csv          time, centroid of the pulse and the fitted line
 //   wave_speed_<D>d_summary.csv  fitted speed, c_p, error, tolerance
 // Exit code: 0 when the speed is within 3% of c_p, 1 when not, 2 for a bad command line.
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -22,6 +20,7 @@
 #include "iksph/io/csv.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 
+#include "cases/args.hpp"
 #include "cases/wave_case.hpp"
 
 namespace {
@@ -34,16 +33,6 @@ constexpr const char* usage =
     "                  (default 6), [3, 6] in 3D (default 4); the bar keeps its size in metres\n"
     "Writes wave_speed_<D>d.csv and wave_speed_<D>d_summary.csv into $IKSPH_RESULTS_DIR\n"
     "(default results).\n";
-
-int bad_argument(const std::string& what) {
-  std::fprintf(stderr, "wave_speed: %s\n%s", what.c_str(), usage);
-  return 2;
-}
-
-bool to_int(std::string_view text, int& out) {
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc{} && end == text.data() + text.size();
-}
 
 template <int D>
 int run(int resolution, const std::filesystem::path& dir) {
@@ -102,35 +91,31 @@ int run(int resolution, const std::filesystem::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) try {
+  iksph::examples::arguments args("wave_speed", usage, argc, argv);
   int dim = 2, resolution = 0;  // 0: the dimension's default
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", usage);
-      return 0;
-    } else if (arg == "--dim") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      if (!to_int(v, dim) || (dim != 2 && dim != 3))
-        return bad_argument("--dim '" + std::string(v) + "' is not 2 or 3");
-    } else if (arg == "--resolution") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      if (!to_int(v, resolution) || resolution < 1)
-        return bad_argument("--resolution '" + std::string(v) +
-                            "' is not an integer in [3, 12] (2D) or [3, 6] (3D)");
+  while (args.next()) {
+    if (args.is_help()) {
+      return args.help();
+    } else if (args.is("--dim")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, dim) || (dim != 2 && dim != 3))
+        return args.bad("--dim '" + std::string(v) + "' is not 2 or 3");
+    } else if (args.is("--resolution")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, resolution) || resolution < 1)
+        return args.bad("--resolution '" + std::string(v) +
+                        "' is not an integer in [3, 12] (2D) or [3, 6] (3D)");
     } else {
-      return bad_argument("unknown argument '" + std::string(arg) +
-                          "' (allowed: --dim, --resolution, --help)");
+      return args.unknown("--dim, --resolution, --help");
     }
   }
   const int max_res = dim == 2 ? 12 : 6;
   if (resolution == 0) resolution = dim == 2 ? 6 : 4;  // as the tests
   if (resolution < 3 || resolution > max_res)
-    return bad_argument("--resolution " + std::to_string(resolution) + " is outside [3, " +
-                        std::to_string(max_res) + "] for --dim " + std::to_string(dim));
+    return args.bad("--resolution " + std::to_string(resolution) + " is outside [3, " +
+                    std::to_string(max_res) + "] for --dim " + std::to_string(dim));
 
-  const char* env = std::getenv("IKSPH_RESULTS_DIR");
-  const std::filesystem::path dir = env && *env ? env : "results";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = iksph::examples::results_dir();
   return dim == 2 ? run<2>(resolution, dir) : run<3>(resolution, dir);
 } catch (const std::exception& e) {
   std::fprintf(stderr, "wave_speed: error: %s\n", e.what());

@@ -17,12 +17,10 @@
 // Writes $IKSPH_RESULTS_DIR/custom_criterion.csv (default folder "results"): one row per
 // criterion. Exit code: 0 when every criterion found its first failure, 1 when one did not (or
 // a file could not be written), 2 for a bad command line.
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <numbers>
@@ -34,6 +32,7 @@
 
 #include <iksph/iksph.hpp>
 
+#include "cases/args.hpp"
 #include "cases/hfnf_case.hpp"
 #include "custom_criterion/drucker_prager.hpp"
 #include "custom_criterion/hoek_brown.hpp"
@@ -273,59 +272,44 @@ constexpr const char* usage =
     "  --hfnf          run the paper's coarse HF-NF model instead of the well (~45 s)\n"
     "Writes custom_criterion.csv into $IKSPH_RESULTS_DIR (default results) for the well.\n";
 
-int bad_argument(const std::string& what) {
-  std::fprintf(stderr, "custom_criterion: %s\n%s", what.c_str(), usage);
-  return 2;
-}
-
-// Reads a whole decimal integer; false on anything else ("12x", "", "1e3").
-bool to_int(std::string_view text, int& out) {
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc{} && end == text.data() + text.size();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) try {
+  iksph::examples::arguments args("custom_criterion", usage, argc, argv);
   int resolution = 0, rate = 10000;
   bool hfnf = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("%s", usage);
-      return 0;
-    } else if (arg == "--hfnf") {
+  while (args.next()) {
+    if (args.is_help()) {
+      return args.help();
+    } else if (args.is("--hfnf")) {
       hfnf = true;
-    } else if (arg == "--resolution") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      if (!to_int(v, resolution) || resolution < 1)
-        return bad_argument("--resolution '" + std::string(v) + "' is not a positive integer");
-    } else if (arg == "--rate") {
-      const std::string_view v = i + 1 < argc ? argv[++i] : "";
-      if (!to_int(v, rate) || rate < 1000 || rate > 100000)
-        return bad_argument("--rate '" + std::string(v) + "' is not an integer in [1000, 100000]");
+    } else if (args.is("--resolution")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, resolution) || resolution < 1)
+        return args.bad("--resolution '" + std::string(v) + "' is not a positive integer");
+    } else if (args.is("--rate")) {
+      const std::string_view v = args.value();
+      if (!iksph::examples::parse_number(v, rate) || rate < 1000 || rate > 100000)
+        return args.bad("--rate '" + std::string(v) + "' is not an integer in [1000, 100000]");
     } else {
-      return bad_argument("unknown argument '" + std::string(arg) +
-                          "' (allowed: --resolution, --rate, --hfnf, --help)");
+      return args.unknown("--resolution, --rate, --hfnf, --help");
     }
   }
   if (hfnf) {
     if (resolution == 0) resolution = 80;
     if (resolution < 40 || resolution > 120)
-      return bad_argument("--resolution " + std::to_string(resolution) +
-                          " is outside [40, 120] for --hfnf");
+      return args.bad("--resolution " + std::to_string(resolution) +
+                      " is outside [40, 120] for --hfnf");
     return run_hfnf_scene(resolution);
   }
   if (resolution == 0) resolution = 4;
   if (resolution < 3 || resolution > 8)
-    return bad_argument("--resolution " + std::to_string(resolution) +
-                        " is outside [3, 8] for the well");
+    return args.bad("--resolution " + std::to_string(resolution) +
+                    " is outside [3, 8] for the well");
   well_parameters prm;
   prm.cells_per_radius = resolution;
   prm.rate = rate;
-  const char* env = std::getenv("IKSPH_RESULTS_DIR");
-  const std::filesystem::path dir = env && *env ? env : "results";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = iksph::examples::results_dir();
   return run_well_scene(prm, dir);
 } catch (const std::exception& e) {
   std::fprintf(stderr, "custom_criterion: error: %s\n", e.what());
