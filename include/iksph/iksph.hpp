@@ -31,6 +31,7 @@
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/block.hpp"
 #include "iksph/scene/fracture_network.hpp"
+#include "iksph/scene/hfnf_model.hpp"
 #include "iksph/scene/sort.hpp"
 #include "iksph/search/brute_force.hpp"
 #include "iksph/search/cell_list.hpp"
