@@ -21,13 +21,13 @@
 #endif
 
 #include "iksph/base/material.hpp"
+#include "iksph/base/neighbour_list.hpp"
 #include "iksph/boundary/stress_layer.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/block.hpp"
 #include "iksph/scene/hfnf_model.hpp"
-#include "iksph/base/neighbour_list.hpp"
 
 namespace bench {
 

@@ -28,9 +28,9 @@
 #endif
 
 #include "iksph/base/material.hpp"
+#include "iksph/base/openmp.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/correction/randles_libersky.hpp"
-#include "iksph/base/openmp.hpp"
 #include "iksph/eos/mie_grueneisen.hpp"
 #include "iksph/hourglass/ganzenmueller.hpp"
 #include "iksph/presets/elastic_solid.hpp"

@@ -18,13 +18,13 @@
 #include <vector>
 
 #include "iksph/analytic/kirsch.hpp"
-#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/base/material.hpp"
 #include "iksph/base/particles.hpp"
-#include "iksph/core/stepper.hpp"
-#include "iksph/fracture/mohr_coulomb.hpp"
 #include "iksph/base/principal.hpp"
 #include "iksph/base/state.hpp"
+#include "iksph/boundary/stress_layer.hpp"
+#include "iksph/core/stepper.hpp"
+#include "iksph/fracture/mohr_coulomb.hpp"
 #include "iksph/scene/block.hpp"
 
 namespace iksph::cases {

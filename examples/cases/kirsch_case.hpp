@@ -8,8 +8,8 @@
 
 #include "iksph/analytic/kirsch.hpp"
 #include "iksph/base/material.hpp"
-#include "iksph/core/stepper.hpp"
 #include "iksph/base/state.hpp"
+#include "iksph/core/stepper.hpp"
 #include "iksph/scene/block.hpp"
 
 #include "relax.hpp"

@@ -12,8 +12,8 @@
 #include "iksph/analytic/kirsch.hpp"
 #include "iksph/base/material.hpp"
 #include "iksph/base/particles.hpp"
-#include "iksph/core/stepper.hpp"
 #include "iksph/base/state.hpp"
+#include "iksph/core/stepper.hpp"
 
 #include "breakdown_case.hpp"
 #include "relax.hpp"

@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <random>
 
-#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/base/material.hpp"
+#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/scene/block.hpp"
 

@@ -8,8 +8,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include <iksph/fracture/concept.hpp>
 #include <iksph/base/state.hpp>
+#include <iksph/fracture/concept.hpp>
 
 namespace rocklab {
 

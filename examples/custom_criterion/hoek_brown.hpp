@@ -6,8 +6,8 @@
 #include <concepts>
 #include <stdexcept>
 
-#include <iksph/fracture/concept.hpp>
 #include <iksph/base/state.hpp>
+#include <iksph/fracture/concept.hpp>
 
 namespace rocklab {
 

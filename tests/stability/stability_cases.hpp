@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "iksph/drive/guard.hpp"
 #include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
+#include "iksph/drive/guard.hpp"
 #include "iksph/io/csv.hpp"
 #include "iksph/scene/block.hpp"
 

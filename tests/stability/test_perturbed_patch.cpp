@@ -7,8 +7,8 @@
 #include <catch2/catch.hpp>
 
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/drive/guard.hpp"
 #include "iksph/correction/randles_libersky.hpp"
+#include "iksph/drive/guard.hpp"
 #include "iksph/hourglass/ganzenmueller.hpp"
 #include "iksph/momentum/forms.hpp"
 #include "iksph/presets/elastic_solid.hpp"

@@ -19,16 +19,16 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
+#include "iksph/base/material.hpp"
+#include "iksph/base/principal.hpp"
+#include "iksph/base/state.hpp"
 #include "iksph/boundary/concept.hpp"
 #include "iksph/boundary/stress_layer.hpp"
-#include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/eos/linear.hpp"
 #include "iksph/eos/mie_grueneisen.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"
 #include "iksph/interaction/pair_rule.hpp"
-#include "iksph/base/principal.hpp"
-#include "iksph/base/state.hpp"
 #include "iksph/loading/two_phase_loading.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"

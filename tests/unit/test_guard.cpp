@@ -11,8 +11,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "iksph/drive/guard.hpp"
 #include "iksph/base/material.hpp"
+#include "iksph/drive/guard.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 #include "iksph/scene/block.hpp"
 

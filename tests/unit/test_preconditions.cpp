@@ -9,9 +9,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/base/material.hpp"
 #include "iksph/base/particles.hpp"
+#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/kernel/kernels.hpp"
 #include "iksph/presets/elastic_solid.hpp"

@@ -14,10 +14,10 @@
 #include <omp.h>
 #endif
 
+#include "iksph/base/neighbour_list.hpp"
 #include "iksph/search/brute_force.hpp"
 #include "iksph/search/cell_list.hpp"
 #include "iksph/search/concept.hpp"
-#include "iksph/base/neighbour_list.hpp"
 
 namespace {
 

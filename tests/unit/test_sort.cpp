@@ -11,8 +11,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/base/material.hpp"
+#include "iksph/boundary/stress_layer.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/presets/elastic_solid.hpp"
 #include "iksph/scene/block.hpp"
