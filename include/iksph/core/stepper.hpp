@@ -76,8 +76,12 @@ class stepper {
     auto& e = e_;
     e.ps.validate();
     e.opt.validate();
+    // Every policy's optional validate() (base/hooks.hpp); the pair-term slots through their
+    // terms, which validate the model they were built from.
     std::apply([](const auto&... p) { (validate_policy(p), ...); },
-               std::tie(e.pol.viscosity, e.pol.fluid_loading, e.pol.discrimination));
+               std::tie(e.pol.kernel, e.pol.eos, e.pol.stress, e.pol.integrator, e.pol.correction,
+                        e.pol.fracture, e.pol.pair_rule, e.pol.fluid_loading, e.pol.boundary,
+                        e.pol.search, e.pol.discrimination));
     e.for_each_term([](const auto& term) { validate_policy(term); });
     if (!boundary_type::enabled && e.ps.boundary_count() != 0)
       throw std::invalid_argument(

@@ -4,6 +4,7 @@
 #include <concepts>
 #include <vector>
 
+#include "iksph/base/hooks.hpp"
 #include "iksph/base/pair_term.hpp"
 #include "iksph/base/types.hpp"
 
@@ -57,6 +58,7 @@ struct hourglass_term {
     f_.assign(s.n_real, tensor_type::Identity());
   }
   void advance(std::size_t i, const tensor_type& l, scalar_type dt) { f_[i] += dt * l * f_[i]; }
+  void validate() const { validate_policy(model_); }
   template <class Pair>
   void force(const Pair& p, vector_type& f, scalar_type&) const {
     if (!p.j_real) return;

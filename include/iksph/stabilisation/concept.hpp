@@ -75,6 +75,7 @@ struct artificial_stress_term {
     return model_.pair_factor(kernel_.value(p.r) * inv_w_dx_) * (r_[p.i] + r_[p.j]);
   }
   [[nodiscard]] bool active() const { return policy_active(model_); }
+  void validate() const { validate_policy(model_); }
   template <class V>
   void fields(V& v) {
     v("artificial_stress", r_);
