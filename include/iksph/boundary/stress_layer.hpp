@@ -13,6 +13,21 @@
 
 namespace iksph {
 
+/// The velocity a stress layer gives its boundary particles (the velocity their real
+/// neighbours' velocity gradients see).
+enum class layer_velocity {
+  /// v_g = v_q + L_q (x_g - x_q): a locally homogeneous deformation around the partner q, with
+  /// L_q of the previous velocity-gradient pass (the default; the paper cases use it).
+  extrapolated,
+  /// v_g = v_q: the boundary particle translates with its partner.
+  partner,
+  /// v_g = 0: the layer does not move (a rigid wall carrying the far-field stress; the sides are
+  /// then clamped, not traction loaded). No growing mode from round-off, but it is not a
+  /// traction boundary, and at the paper's stresses a finite perturbation still grows
+  /// (docs/stability.md).
+  at_rest,
+};
+
 /// A layer of boundary particles, at least one kernel support thick, outside
 /// the sides of a box. Each boundary particle follows one "partner" real
 /// particle on the nearest side (moving with the partner's local velocity
@@ -25,11 +40,18 @@ namespace iksph {
 ///
 /// Build one with `iksph::scene::add_stress_layer` (iksph/scene/block.hpp).
 ///
-/// Known limitation (docs/status.md): the layer is not energy conserving. An
-/// undamped block with a stress layer grows a spurious mode from round-off
-/// (measured amplitude growth about 5e3 1/s for the paper's rock at
-/// dx = 6 mm); quasi-static runs must use damping (kick_drift_kick's gamma)
-/// or artificial viscosity, as every validation case does.
+/// Known limitation (docs/status.md, open problem 1; docs/stability.md, "The undamped stress
+/// layer"): the layer is not energy conserving. A boundary particle's velocity enters the
+/// velocity gradient (hence the stress power) of its real neighbours, but no force acts back
+/// on the particle it follows: the work sum_ig m_i m_g v_g . (sigma_i / rho_i^2) grad W_ig has
+/// no reaction and feeds a growing mode. Measured (20 x 20 block of the paper's rock, dx =
+/// 1 cm, 10/15 MPa in-situ stress, started in equilibrium, undamped, C = 0.3; amplitude growth
+/// rate): 5.2e3 1/s with the default `layer_velocity::extrapolated`, 1.0e3 1/s with
+/// `layer_velocity::partner`, none measurable from round-off with `layer_velocity::at_rest`
+/// (KE / strain energy 2e-13 after 1e5 steps). The density copy, the boundary positions and
+/// the fixed boundary stress are not the cause (switching each leaves the rate unchanged).
+/// Quasi-static runs must use damping (kick_drift_kick's gamma) or artificial viscosity, as
+/// every validation case does.
 template <int Dim, class Scalar = double>
   requires SpatialDimension<Dim>
 struct stress_layer {
@@ -44,6 +66,8 @@ struct stress_layer {
   /// replacing sigma_far where non-empty: e.g. a closed-form field, so that a
   /// finite plate reproduces an infinite-plate solution. Ramped like sigma_far.
   std::vector<tensor_type> sigma_particle;
+  /// What velocity the boundary particles get (see layer_velocity).
+  layer_velocity velocity = layer_velocity::extrapolated;
 
   /// Ramp factor at step n: n / ramp_steps, capped at 1.
   [[nodiscard]] Scalar ramp(std::size_t n) const {
@@ -54,8 +78,8 @@ struct stress_layer {
 
   /// Sets boundary particle g to follow its partner q with the velocity of a
   /// locally homogeneous deformation, v_g = v_q + L_q (x_g - x_q) (so the SPH
-  /// velocity gradient at the sides is not truncated), and to carry the
-  /// far-field stress of step n. Positions are advanced by the stepper.
+  /// velocity gradient at the sides is not truncated; or v_q, or 0, as `velocity` says), and
+  /// to carry the far-field stress of step n. Positions are advanced by the stepper.
   template <class Particles, class Gradients>
   void apply(Particles& ps, const Gradients& grad_v, Scalar /*t*/, std::size_t n) const {
     const std::size_t nb = ps.boundary_count();
@@ -69,7 +93,17 @@ struct stress_layer {
       const index_type q = partner[k];
       const tensor_type s = f * (sigma_particle.empty() ? sigma_far : sigma_particle[k]);
       const Scalar p = -s.trace() / Dim;
-      ps.v[g] = ps.v[q] + grad_v[q] * (ps.x[g] - ps.x[q]);
+      switch (velocity) {
+        case layer_velocity::extrapolated:
+          ps.v[g] = ps.v[q] + grad_v[q] * (ps.x[g] - ps.x[q]);
+          break;
+        case layer_velocity::partner:
+          ps.v[g] = ps.v[q];
+          break;
+        case layer_velocity::at_rest:
+          ps.v[g] = vector_type::Zero();
+          break;
+      }
       ps.rho[g] = ps.rho[q];
       ps.p[g] = p;
       ps.tau[g] = s + p * tensor_type::Identity();
