@@ -22,9 +22,9 @@ enum class layer_velocity {
   /// v_g = v_q: the boundary particle translates with its partner.
   partner,
   /// v_g = 0: the layer does not move (a rigid wall carrying the far-field stress; the sides are
-  /// then clamped, not traction loaded). No growing mode from round-off, but it is not a
-  /// traction boundary, and at the paper's stresses a finite perturbation still grows
-  /// (docs/stability.md).
+  /// then clamped, not traction loaded). No growing mode from round-off; at the paper's
+  /// stresses a finite perturbation still grows unless the Config has hourglass control
+  /// (ganzenmueller_hourglass): docs/stability.md, "The undamped stress layer".
   at_rest,
 };
 
@@ -48,8 +48,10 @@ enum class layer_velocity {
 /// 1 cm, 10/15 MPa in-situ stress, started in equilibrium, undamped, C = 0.3; amplitude growth
 /// rate): 5.2e3 1/s with the default `layer_velocity::extrapolated`, 1.0e3 1/s with
 /// `layer_velocity::partner`, none measurable from round-off with `layer_velocity::at_rest`
-/// (KE / strain energy 2e-13 after 1e5 steps). The density copy, the boundary positions and
-/// the fixed boundary stress are not the cause (switching each leaves the rate unchanged).
+/// (KE / strain energy 2e-13 after 1e5 steps; with hourglass control 7e-19, and a perturbed
+/// block's energy drifts 8.4e-5: tests/stability/test_confined_energy.cpp). The density copy,
+/// the boundary positions and the fixed boundary stress are not the cause (switching each
+/// leaves the rate unchanged).
 /// Quasi-static runs must use damping (kick_drift_kick's gamma) or artificial viscosity, as
 /// every validation case does.
 template <int Dim, class Scalar = double>
