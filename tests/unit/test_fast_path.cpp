@@ -119,10 +119,12 @@ void compare_paths(const std::string& name, int steps) {
       name.c_str(), p.n_real, steps, da, dxr, dvr, dtau, fast.events().size(),
       slow.events().size());
   // Round-off only: the same sums in another association order (a wrong fast path is O(1) off).
-  CHECK(da < 1e-9);
-  CHECK(dxr < 1e-10);
-  CHECK(dvr < 1e-9);
-  CHECK(dtau < 1e-9);
+  // Measured (session 7): at most a 1.7e-13, x/dx 2.8e-15, v 7.7e-14, tau 1.8e-13; the bounds
+  // leave a factor of about 50 for other compilers' association and contraction choices.
+  CHECK(da < 1e-11);
+  CHECK(dxr < 1e-13);
+  CHECK(dvr < 5e-12);
+  CHECK(dtau < 1e-11);
   CHECK(fast.events().size() == slow.events().size());
   CHECK(fast.time() == Approx(slow.time()).epsilon(1e-12));
 }
