@@ -199,7 +199,8 @@ class stepper {
     }
     if constexpr (fracture_type::enabled) {
       if (e.tracker.check_failures(e.ps, e.nl, e.pol.fracture, e.pol.discrimination, flood_radius(),
-                                   e.step + 1, e.t, water_pressure()))
+                                   e.step + 1, e.t, water_pressure(), e.pol.kernel.support(),
+                                   e.spacing))
         states_changed();
     }
     refresh_derived();

@@ -12,6 +12,7 @@
 #include "iksph/base/particles.hpp"
 #include "iksph/base/principal.hpp"
 #include "iksph/base/state.hpp"
+#include "iksph/fracture/concept.hpp"
 #include "iksph/loading/discrimination.hpp"
 
 namespace iksph::detail {
@@ -39,21 +40,35 @@ class fracture_tracker {
 
   /// Applies `criterion` to every intact real particle (flags in parallel,
   /// events in index order so the log is deterministic), then lets `disc` turn damaged particles
-  /// into water. Returns true when any state changed.
+  /// into water. Returns true when any state changed. A FieldCriterion (fracture/concept.hpp)
+  /// is prepared once and then asked per particle; any other criterion reads the particle's own
+  /// principal stresses. `support` and `spacing` (m) are passed to a field criterion's view.
   template <class Criterion, class Disc>
-  bool check_failures(particles_type& ps, const neighbour_list& nl, const Criterion& criterion,
+  bool check_failures(particles_type& ps, const neighbour_list& nl, Criterion& criterion,
                       Disc& disc, Scalar flood_radius, std::size_t step, Scalar time,
-                      Scalar pressure) {
+                      Scalar pressure, Scalar support = 0, Scalar spacing = 0) {
     const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps.n_real);
     mode_.assign(ps.n_real, static_cast<std::uint8_t>(failure_mode::none));
-    IKSPH_OMP_PARALLEL_FOR
-    for (std::ptrdiff_t k = 0; k < nr; ++k) {
-      const std::size_t i = static_cast<std::size_t>(k);
-      if (!intact(ps, i)) continue;
-      Scalar zz = 0;
-      if constexpr (Dim == 2) zz = ps.tau_zz[i] - ps.p[i];
-      const auto s = principal_stresses<Scalar, Dim>(ps.stress(i), zz);
-      mode_[i] = static_cast<std::uint8_t>(criterion.evaluate(s[0], s[1], s[2]));
+    if constexpr (FieldCriterion<Criterion, Dim>) {
+      const criterion_view<Dim, Scalar> view{ps, nl, support, spacing};
+      criterion.prepare(view);
+      const Criterion& cc = criterion;
+      IKSPH_OMP_PARALLEL_FOR
+      for (std::ptrdiff_t k = 0; k < nr; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        if (!intact(ps, i)) continue;
+        mode_[i] = static_cast<std::uint8_t>(cc.evaluate_particle(view, i));
+      }
+    } else {
+      IKSPH_OMP_PARALLEL_FOR
+      for (std::ptrdiff_t k = 0; k < nr; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        if (!intact(ps, i)) continue;
+        Scalar zz = 0;
+        if constexpr (Dim == 2) zz = ps.tau_zz[i] - ps.p[i];
+        const auto s = principal_stresses<Scalar, Dim>(ps.stress(i), zz);
+        mode_[i] = static_cast<std::uint8_t>(criterion.evaluate(s[0], s[1], s[2]));
+      }
     }
     fresh_.clear();
     for (std::size_t i = 0; i < ps.n_real; ++i) {

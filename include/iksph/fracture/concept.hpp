@@ -2,7 +2,10 @@
 #pragma once
 
 #include <concepts>
+#include <cstddef>
 
+#include "iksph/base/neighbour_list.hpp"
+#include "iksph/base/particles.hpp"
 #include "iksph/base/state.hpp"
 
 namespace iksph {
@@ -23,6 +26,34 @@ concept FractureCriterion = requires(const F f, typename F::scalar_type s) {
   typename F::scalar_type;
   { F::enabled } -> std::convertible_to<bool>;
   { f.evaluate(s, s, s) } -> std::same_as<failure_mode>;
+};
+
+/// What a field criterion may read at a failure check: the particles (stresses, states,
+/// positions; indices below `ps.n_real` are real), the neighbour list (rows of real particles;
+/// it holds every particle within `support` plus the search skin), the kernel support radius
+/// and the lattice spacing (both in m).
+template <int Dim, class Scalar>
+struct criterion_view {
+  const particle_set<Dim, Scalar>& ps;
+  const neighbour_list& nl;
+  Scalar support;
+  Scalar spacing;
+};
+
+/// Optional, for a criterion that reads more than one particle's own principal stresses (a
+/// stress averaged over a material length, a stress extrapolated to a free surface): it is a
+/// FractureCriterion that also has
+/// - `f.prepare(view)`: called once per failure check, before any particle is evaluated, on the
+///   non-const criterion (it may fill caches); serial;
+/// - `f.evaluate_particle(view, i)` -> failure_mode, const and thread safe: the verdict for the
+///   intact real particle i (called in parallel).
+/// The stepper then calls these instead of `evaluate(s1, s2, s3)` on the particle's own stress.
+template <class F, int Dim>
+concept FieldCriterion = FractureCriterion<F> &&
+    requires(F f, const F cf, const criterion_view<Dim, typename F::scalar_type>& v,
+             std::size_t i) {
+  f.prepare(v);
+  { cf.evaluate_particle(v, i) } -> std::same_as<failure_mode>;
 };
 
 /// No fracture (empty; particles never fail, state arrays are not read).
