@@ -25,6 +25,7 @@
 #include "iksph/boundary/stress_layer.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"
+#include "iksph/fracture/surface_extrapolated.hpp"
 #include "iksph/scene/block.hpp"
 
 namespace iksph::cases {
@@ -370,6 +371,19 @@ inline double kirsch_zz(const borehole_stress& f, double a, double r, double the
   return f.in_situ_zz() - 2 * f.poisson * s * (f.sxx - f.syy) * std::cos(2 * theta);
 }
 
+/// The criterion the closed forms use: Config::fracture, or the inner criterion of a
+/// surface_extrapolated wrapper (judged at the wall, it is compared with the same closed forms).
+template <class F>
+struct closed_form_criterion {
+  using type = F;
+  static F wrap(const F& f) { return f; }
+};
+template <class I>
+struct closed_form_criterion<surface_extrapolated<I>> {
+  using type = I;
+  static surface_extrapolated<I> wrap(const I& f) { return surface_extrapolated<I>(f); }
+};
+
 template <class Fracture>
 Fracture make_criterion(const breakdown_parameters& prm) {
   if constexpr (std::is_constructible_v<Fracture, double, double, double>)
@@ -491,7 +505,8 @@ breakdown_result run_breakdown(const breakdown_parameters& prm) {
   const auto mat = elastic_material<>::from_young(prm.young, prm.poisson, prm.density);
   const double a = prm.radius, dx = a / prm.cells_per_radius, h = prm.h_over_dx * dx;
   const double b = std::round(prm.half_width / dx) * dx;
-  const auto crit = detail::make_criterion<typename Config::fracture>(prm);
+  using closed_form = detail::closed_form_criterion<typename Config::fracture>;
+  const auto crit = detail::make_criterion<typename closed_form::type>(prm);
   const borehole_stress field{prm.sxx, prm.syy, prm.poisson};
   const bool x_axis = prm.sxx >= prm.syy;
   auto axis_angle = [&](const vec& x) {  // angle from the S_max axis, folded into [0, 90] deg
@@ -568,7 +583,7 @@ breakdown_result run_breakdown(const breakdown_parameters& prm) {
   typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
                             typename Config::integrator(prm.cfl)};
   pol.boundary = layer;
-  pol.fracture = crit;
+  pol.fracture = closed_form::wrap(crit);
   pol.fluid_loading.schedule.balance_steps = 0;
   pol.fluid_loading.schedule.rate = from_p0 ? 0 : prm.approach_rate;
   pol.fluid_loading.schedule.initial_pressure = from_p0 ? p0 : 0;
