@@ -81,8 +81,12 @@ inline iksph::scene::hfnf_model<> model_of(const scene_spec& sc, double support)
   m.plate = {vec(sc.lower[0], sc.lower[1]), vec(sc.upper[0], sc.upper[1])};
   m.dx = sc.dx();
   m.density = sc.density;
-  for (const auto& w : sc.wells)
+  for (const auto& w : sc.wells) {
     m.network.wells.push_back({vec(w.centre[0], w.centre[1]), w.radius});
+    m.well_layouts.push_back(w.layout == well_layout_choice::rings
+                                 ? iksph::scene::well_layout::rings
+                                 : iksph::scene::well_layout::lattice);
+  }
   for (const auto& f : sc.fractures)
     (f.kind == fracture_kind::hydraulic ? m.network.hydraulic : m.network.natural)
         .push_back({vec(f.from[0], f.from[1]), vec(f.to[0], f.to[1])});
@@ -96,6 +100,9 @@ inline iksph::scene::hfnf_model<> model_of(const scene_spec& sc, double support)
                   ? iksph::scene::hfnf_initial_stress::kirsch
                   : iksph::scene::hfnf_initial_stress::uniform;
   m.poisson = sc.poisson;
+  m.boundary_stress = sc.boundary_stress == boundary_stress_choice::kirsch
+                          ? iksph::scene::hfnf_boundary_stress::kirsch
+                          : iksph::scene::hfnf_boundary_stress::far_field;
   return m;
 }
 
@@ -155,8 +162,10 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   std::string reason = "max_steps";
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
+  const auto& boundary_kirsch = model.boundary_kirsch;  // confining.boundary_stress = "kirsch"
   while (s.step_count() < stop_at) {
     s.step();
+    if (boundary_kirsch.active()) boundary_kirsch.apply(s.policy().boundary, s.water_pressure());
     const std::size_t n = s.step_count();
     if (n % sc.history_every == 0) {
       history.push_back(detail::make_history(s));

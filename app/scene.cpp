@@ -15,6 +15,8 @@
 
 #include <toml++/toml.h>
 
+#include "iksph/scene/ring_well.hpp"
+
 #include "configurations.hpp"
 
 namespace iksph_app {
@@ -316,6 +318,21 @@ const char* to_string(rate_unit_choice u) {
 const char* to_string(fracture_kind k) {
   return k == fracture_kind::hydraulic ? "hydraulic" : "natural";
 }
+const char* to_string(well_layout_choice l) {
+  return l == well_layout_choice::lattice ? "lattice" : "rings";
+}
+
+namespace {
+/// The outer radius of a ring well's ring region at spacing dx, m (iksph::scene::build_hfnf's).
+double ring_region_radius(const well_spec& w, double dx) {
+  return iksph::scene::ring_well<>{
+      {},
+      w.radius,
+      dx,
+      iksph::scene::ring_well<>::rings_for(w.radius, dx, iksph::scene::default_ring_extent)}
+      .outer();
+}
+}  // namespace
 
 scene_spec read_scene(const std::filesystem::path& file) {
   const std::string text = read_text(file);
@@ -360,6 +377,7 @@ scene_spec read_scene(const std::filesystem::path& file) {
   s.file = file;
   bool ramp_given = false;
   int initial_field_line = 1;
+  int boundary_stress_line = 1;
   const std::set<std::string> top = {"scene", "domain",    "material", "method", "confining",
                                      "wells", "fractures", "loading",  "run",    "output"};
   for (auto&& [k, v] : root)
@@ -459,6 +477,12 @@ scene_spec read_scene(const std::filesystem::path& file) {
       fail(file, initial_field_line, "confining.initial_field",
            "\"kirsch\" sets the initial stress, but confining.initial_stress = false",
            "\"uniform\" or \"kirsch\", the latter with initial_stress = true");
+    s.boundary_stress =
+        r.choice("boundary_stress", {"far_field", "kirsch"}, "far_field") == "far_field"
+            ? boundary_stress_choice::far_field
+            : boundary_stress_choice::kirsch;
+    boundary_stress_line =
+        t && t->get("boundary_stress") ? line_of(*t->get("boundary_stress")) : r.line();
     ramp_given = t && t->contains("ramp_steps");
     s.ramp_steps = static_cast<std::size_t>(r.integer("ramp_steps", 0, 100000000, "steps", 0));
     r.finish();
@@ -489,6 +513,9 @@ scene_spec read_scene(const std::filesystem::path& file) {
       w.line = r.line();
       w.centre = r.pair("centre");
       w.radius = r.number("radius", positive("m"));
+      w.layout = r.choice("layout", {"lattice", "rings"}, "rings") == "lattice"
+                     ? well_layout_choice::lattice
+                     : well_layout_choice::rings;
       r.finish();
       s.wells.push_back(w);
     }
@@ -497,6 +524,10 @@ scene_spec read_scene(const std::filesystem::path& file) {
     fail(file, initial_field_line, "confining.initial_field",
          "\"kirsch\" needs exactly one well, the scene has " + std::to_string(s.wells.size()),
          "\"uniform\", or \"kirsch\" with one [[wells]] table");
+  if (s.boundary_stress == boundary_stress_choice::kirsch && s.wells.size() != 1)
+    fail(file, boundary_stress_line, "confining.boundary_stress",
+         "\"kirsch\" needs exactly one well, the scene has " + std::to_string(s.wells.size()),
+         "\"far_field\", or \"kirsch\" with one [[wells]] table");
   {  // [[fractures]]
     const auto fs = table_array("fractures", "[[fractures]] tables");
     for (std::size_t k = 0; k < fs.size(); ++k) {
@@ -614,6 +645,28 @@ void validate_geometry(const scene_spec& s) {
            "value " + format_number(w.radius) + " m is below half the particle spacing (" +
                format_number(0.5 * dx) + " m): the well holds no particle",
            "[dx/2, ...) m at this resolution");
+    if (w.layout != well_layout_choice::rings) continue;
+    const double outer = ring_region_radius(w, dx);
+    if (!inside(w.centre, outer))
+      fail(s.file, w.line, f + ".layout",
+           "the rings of the well (centre " + fmt_point(w.centre) + ") reach out to radius " +
+               format_number(outer) + " m, outside the particle region",
+           "\"lattice\", or \"rings\" with the ring region (about " +
+               format_number(iksph::scene::default_ring_extent) + " well radii, at least " +
+               "radius + 2 dx) " + region);
+    for (std::size_t q = 0; q < k; ++q) {
+      const auto& o = s.wells[q];
+      if (o.layout != well_layout_choice::rings) continue;
+      const double d = std::hypot(w.centre[0] - o.centre[0], w.centre[1] - o.centre[1]);
+      if (d < outer + ring_region_radius(o, dx))
+        fail(s.file, w.line, f + ".layout",
+             "the rings of the well (out to radius " + format_number(outer) +
+                 " m) overlap those of well " + std::to_string(q) + " (out to " +
+                 format_number(ring_region_radius(o, dx)) + " m, centres " + format_number(d) +
+                 " m apart)",
+             "\"lattice\" for one of them, or ring wells whose ring regions (about " +
+                 format_number(iksph::scene::default_ring_extent) + " well radii) do not overlap");
+    }
   }
   const double search = s.search_radius * dx, disc = s.discrimination_radius * dx;
   for (std::size_t k = 0; k < s.fractures.size(); ++k) {

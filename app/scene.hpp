@@ -31,6 +31,11 @@ enum class fracture_kind { hydraulic, natural };
 /// confining.initial_field.
 enum class initial_field_choice { uniform, kirsch };
 
+/// [[wells]] layout: carved out of the lattice, or body-fitted rings blended into it.
+enum class well_layout_choice { lattice, rings };
+/// confining.boundary_stress.
+enum class boundary_stress_choice { far_field, kirsch };
+
 /// A 2D point, m.
 using point = std::array<double, 2>;
 
@@ -38,6 +43,7 @@ using point = std::array<double, 2>;
 struct well_spec {
   point centre{};
   double radius = 0;
+  well_layout_choice layout = well_layout_choice::rings;  ///< default: rings
   int line = 0;  ///< line of the [[wells]] entry in the scene file
 };
 
@@ -86,6 +92,9 @@ struct scene_spec {
   /// The initial stress: the far field everywhere, or the Kirsch field around the (one) well.
   initial_field_choice initial_field = initial_field_choice::uniform;
   std::size_t ramp_steps = 0;
+  /// What the confining layer holds: the far field, or the Kirsch field of the (one) well at
+  /// the current water pressure.
+  boundary_stress_choice boundary_stress = boundary_stress_choice::far_field;
   // [[wells]], [[fractures]]
   std::vector<well_spec> wells;
   std::vector<fracture_spec> fractures;
@@ -124,7 +133,8 @@ scene_spec read_scene(const std::filesystem::path& file);
 void apply_resolution(scene_spec& s, int resolution);
 
 /// Checks the geometry at the scene's spacing (domain a whole number of dx, wells and fractures
-/// inside the particle region, no fracture overlapping a well, no natural fracture touching water
+/// inside the particle region, the ring region of each ring well inside it and clear of the
+/// other ring wells, no fracture overlapping a well, no natural fracture touching water
 /// at set-up). Throws scene_error. Called by read_scene and apply_resolution.
 void validate_geometry(const scene_spec& s);
 
@@ -134,5 +144,6 @@ const char* to_string(criterion_choice c);
 const char* to_string(pair_rule_choice p);
 const char* to_string(rate_unit_choice u);
 const char* to_string(fracture_kind k);
+const char* to_string(well_layout_choice l);
 
 }  // namespace iksph_app

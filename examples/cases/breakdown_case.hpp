@@ -26,6 +26,7 @@
 #include "iksph/core/stepper.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"
 #include "iksph/scene/block.hpp"
+#include "iksph/scene/ring_well.hpp"
 
 namespace iksph::cases {
 
@@ -422,9 +423,10 @@ inline built_plate build_lattice(double a, double b, double dx, double rho0, dou
 
 /// Concentric rings of spacing dx: solid rings at r = a + (k + 1/2) dx up to the outer radius b,
 /// water rings at r = a - (k + 1/2) dx (and a centre particle), `layers` boundary rings outside
-/// b, each following the nearest particle of the outermost solid ring. Each ring holds a multiple
-/// of 4 particles, one of them on the x axis, spaced as close to dx as that allows; a particle's
-/// mass is rho0 times its cell area dx * 2 pi r / n. The wall is then a smooth circle
+/// b, each following the nearest particle of the outermost solid ring. Each ring is
+/// scene::add_ring's (the app's ring wells use the same rings): a multiple of 4 particles, one of
+/// them on the x axis, spaced as close to dx as that allows; a particle's mass is rho0 times its
+/// cell area dx * 2 pi r / n. The wall is then a smooth circle
 /// (the lattice carves it as a staircase, whose corners concentrate the hoop stress).
 inline built_plate build_rings(double a, double b, double dx, double rho0, int layers) {
   using vec = vector_t<double, 2>;
@@ -432,13 +434,10 @@ inline built_plate build_rings(double a, double b, double dx, double rho0, int l
   built_plate out;
   auto& ps = out.particles;
   auto ring = [&](double r, bool boundary, std::uint8_t state) {
-    const int n = std::max(4, 4 * static_cast<int>(std::lround(2 * pi * r / (4 * dx))));
-    const double m = rho0 * dx * 2 * pi * r / n;
-    for (int j = 0; j < n; ++j) {
-      const double t = 2 * pi * j / n;
-      ps.add(vec(r * std::cos(t), r * std::sin(t)), m, rho0, boundary);
-      if (!boundary) ps.state.back() = state;
-    }
+    const std::size_t first = ps.size();
+    scene::add_ring(ps, vec(0, 0), r, dx, rho0, boundary);
+    if (!boundary)
+      for (std::size_t i = first; i < ps.size(); ++i) ps.state[i] = state;
   };
   const int solid = static_cast<int>(std::lround((b - a) / dx));
   std::size_t outer_begin = 0;
