@@ -7,7 +7,11 @@
 #   app/run_quick            runs scenes/examples/quick.toml into the build folder;
 #   app/run_options          runs scenes/examples/options.toml (the non-default configurations);
 #   app/vtk_reader           reads its PVD/VTU with VTK's own XML reader (python3-vtk9);
-#   app/plot                 scripts/plot_run.py draws its pictures (python3-matplotlib).
+#   app/plot                 scripts/plot_run.py draws its pictures (python3-matplotlib);
+#   app/breakdown_rings_8, app/breakdown_rings_16 (label "slow")
+#                            breakdown of a ring well (breakdown/*.toml) at a/dx = 8 and 16 against
+#                            Hubbert-Willis (run_breakdown.py; needs the Rankine x moving
+#                            configuration, IKSPH_APP_ALL_CONFIGURATIONS=ON).
 if(NOT TARGET iksph_app)
   message(STATUS "iksph app tests: skipped (the app is not built)")
   return()
@@ -15,6 +19,17 @@ endif()
 
 get_filename_component(_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 set(_env "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# --- The breakdown scenes pass `iksph check` (they need the non-default configurations) ----------
+if(IKSPH_APP_ALL_CONFIGURATIONS)
+  file(GLOB _breakdown_scenes CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/breakdown/*.toml")
+  list(SORT _breakdown_scenes)
+  foreach(_scene IN LISTS _breakdown_scenes)
+    get_filename_component(_name "${_scene}" NAME_WE)
+    add_test(NAME app/check/breakdown/${_name} COMMAND iksph_app check "${_scene}")
+    set_tests_properties(app/check/breakdown/${_name} PROPERTIES LABELS app ENVIRONMENT "${_env}")
+  endforeach()
+endif()
 
 # --- Every shipped scene passes `iksph check` ---------------------------------------------------
 file(GLOB_RECURSE _scenes CONFIGURE_DEPENDS RELATIVE "${_root}/scenes" "${_root}/scenes/*.toml")
@@ -125,4 +140,22 @@ if(_py_mpl)
   set_tests_properties(app/plot PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_quick)
 else()
   message(STATUS "iksph app tests: app/plot skipped (no python3 with matplotlib and numpy)")
+endif()
+
+# --- Breakdown of a ring well through the app, a/dx = 8 and 16 (issue #15 item 3) -------------
+# run_breakdown.py needs only the standard library (tomllib: Python >= 3.11).
+iksph_app_find_python(_py_toml tomllib)
+if(_py_toml AND IKSPH_APP_ALL_CONFIGURATIONS)
+  foreach(_res 80 160)
+    math(EXPR _a_dx "${_res} / 10")
+    add_test(NAME app/breakdown_rings_${_a_dx}
+      COMMAND "${_py_toml}" "${CMAKE_CURRENT_SOURCE_DIR}/run_breakdown.py" $<TARGET_FILE:iksph_app>
+              "${CMAKE_CURRENT_BINARY_DIR}/breakdown" --resolution ${_res}
+              ${_breakdown_scenes})
+    set_tests_properties(app/breakdown_rings_${_a_dx} PROPERTIES LABELS "app;slow"
+      ENVIRONMENT "${_env}" TIMEOUT 3600)
+  endforeach()
+else()
+  message(STATUS "iksph app tests: app/breakdown_rings_* skipped (needs python3 >= 3.11 and "
+                 "IKSPH_APP_ALL_CONFIGURATIONS=ON)")
 endif()
