@@ -65,7 +65,7 @@ TEST_CASE("surface_extrapolated: the wall row is judged at the wall, exactly for
   for (int j = 2; j < 10; ++j) {
     // The wall row fails with the wrapper, not with the inner criterion on its own stress.
     CHECK(c.evaluate_particle(v, p.index(3, j)) == iksph::failure_mode::tensile);
-    CHECK(c.inner.evaluate(at_row, -1e6, 0) == iksph::failure_mode::none);
+    CHECK(c.inner().evaluate(at_row, -1e6, 0) == iksph::failure_mode::none);
     // Column 6 is 4 dx from the last failed column (beyond the 2.6 dx support): judged on its
     // own stress, which is below the strength.
     CHECK(c.evaluate_particle(v, p.index(6, j)) == iksph::failure_mode::none);

@@ -56,23 +56,27 @@ template <class Inner>
   requires FractureCriterion<Inner>
 struct surface_extrapolated {
   using scalar_type = typename Inner::scalar_type;
+  using inner_type = Inner;
   static constexpr bool enabled = Inner::enabled;
 
-  Inner inner{};
-  scalar_type depth = scalar_type(0.5);
-
+  /// The inner criterion judged half a spacing beyond a wall particle.
   surface_extrapolated() = default;
+  /// `criterion` judged `depth` spacings beyond a wall particle (in [0, 2]; 0 = local). Throws
+  /// std::invalid_argument naming the field and its range.
   explicit surface_extrapolated(Inner criterion, scalar_type depth_spacings = scalar_type(0.5))
-      : inner(std::move(criterion)), depth(depth_spacings) {
-    if (!(depth >= 0 && depth <= 2))
+      : inner_(std::move(criterion)), depth_(depth_spacings) {
+    if (!(depth_ >= 0 && depth_ <= 2))
       throw std::invalid_argument(
           "surface_extrapolated: 'depth' must lie in [0, 2] spacings (0.5: the first row of a "
           "wall)");
   }
 
+  [[nodiscard]] const Inner& inner() const noexcept { return inner_; }
+  [[nodiscard]] scalar_type depth() const noexcept { return depth_; }
+
   /// The inner criterion on a stress state (what a non-field caller gets).
   [[nodiscard]] failure_mode evaluate(scalar_type s1, scalar_type s2, scalar_type s3) const {
-    return inner.evaluate(s1, s2, s3);
+    return inner_.evaluate(s1, s2, s3);
   }
 
   template <int Dim>
@@ -89,9 +93,9 @@ struct surface_extrapolated {
     if constexpr (Dim == 2) zz = ps.stress_zz(i);
     auto local = [&] {
       const auto s = principal_stresses<scalar_type, Dim>(sigma, zz);
-      return inner.evaluate(s[0], s[1], s[2]);
+      return inner_.evaluate(s[0], s[1], s[2]);
     };
-    if (depth == 0) return local();
+    if (depth_ == 0) return local();
     constexpr int nc = Dim == 2 ? 4 : 6;  // stress components: xx yy xy [zz] | xx yy zz xy xz yz
     auto components = [&](std::size_t j) {
       std::array<scalar_type, nc> c{};
@@ -139,7 +143,7 @@ struct surface_extrapolated {
     }
     // Directional derivative along n of each component: n . (M^-1 b_c) = (M^-1 n) . b_c.
     const vec q = M.ldlt().solve(n);
-    const scalar_type step = depth * v.spacing;
+    const scalar_type step = depth_ * v.spacing;
     std::array<scalar_type, nc> cw{};
     for (int c = 0; c < nc; ++c) cw[c] = ci[c] + step * q.dot(b[c]);
     tensor_t<scalar_type, Dim> sw;
@@ -151,8 +155,12 @@ struct surface_extrapolated {
       sw << cw[0], cw[3], cw[4], cw[3], cw[1], cw[5], cw[4], cw[5], cw[2];
     }
     const auto s = principal_stresses<scalar_type, Dim>(sw, zw);
-    return inner.evaluate(s[0], s[1], s[2]);
+    return inner_.evaluate(s[0], s[1], s[2]);
   }
+
+ private:
+  Inner inner_{};
+  scalar_type depth_ = scalar_type(0.5);
 };
 
 }  // namespace iksph
