@@ -248,3 +248,35 @@ TEST_CASE("regularised: a bad l_c throws naming the field and its range",
   }
   CHECK_NOTHROW(iksph::regularised<mc>(mc{}, 0.0));
 }
+
+TEST_CASE("regularised: 3D, a hot particle in a calm block fails only locally",
+          "[fracture][regularised]") {
+  auto b = iksph::scene::make_block<3>({{0.0, 0.0, 0.0}, {8 * dx, 8 * dx, 8 * dx}}, dx, 2600.0);
+  auto& ps = b.particles;
+  const std::size_t hot = (4 * 8 + 4) * 8 + 4;
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    ps.p[i] = -10e6 / 3;  // sigma = diag(10, 0, 0) MPa
+    ps.tau[i] = iksph::tensor_t<double, 3>::Zero();
+    ps.tau[i](0, 0) = 10e6 * 2 / 3;
+    ps.tau[i](1, 1) = ps.tau[i](2, 2) = -10e6 / 3;
+  }
+  ps.tau[hot](0, 0) += 30e6;  // s1 = 40 MPa
+  const iksph::rankine<double> inner;
+  iksph::regularised<iksph::rankine<double>> loc0(inner, 0.0), reg(inner, 3 * dx);
+  const iksph::neighbour_list nl;
+  const iksph::criterion_view<3, double> v{ps, nl, 2.6 * dx, dx};
+  loc0.prepare(v);
+  reg.prepare(v);
+  std::size_t nl0 = 0, nr = 0;
+  for (std::size_t i = 0; i < ps.n_real; ++i) {
+    nl0 += loc0.evaluate_particle(v, i) != iksph::failure_mode::none;
+    nr += reg.evaluate_particle(v, i) != iksph::failure_mode::none;
+  }
+  const auto s = reg.averaged_principal(ps, hot);
+  std::printf("3D hot particle: local %zu failed, l_c = 3 dx %zu; averaged s1 %.3f MPa\n", nl0, nr,
+              s[0] / 1e6);
+  CHECK(nl0 == 1);
+  CHECK(nr == 0);
+  CHECK(s[0] > 10e6);
+  CHECK(s[0] < 12e6);
+}
