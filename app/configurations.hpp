@@ -22,6 +22,7 @@
 #include <tuple>
 
 #include "iksph/fracture/mohr_coulomb.hpp"
+#include "iksph/fracture/regularised.hpp"
 #include "iksph/interaction/pair_rule.hpp"
 #include "iksph/kernel/cubic_spline.hpp"
 #include "iksph/kernel/wendland_c2.hpp"
@@ -69,17 +70,23 @@ struct wendland_c2 {
 };
 
 // --- Fracture criteria: [method] criterion ------------------------------------------------------
+// Each wrapped in regularised<> (fracture/regularised.hpp): [method] criterion_length = l_c; 0 is
+// the local criterion, exactly (the paper's results unchanged).
 struct mohr_coulomb {
   static constexpr std::string_view name = "mohr_coulomb";
-  using type = iksph::mohr_coulomb<>;
+  using type = iksph::regularised<iksph::mohr_coulomb<>>;
   static type make(const scene_spec& s) {
-    return type(s.cohesion, s.friction_angle_deg * std::numbers::pi / 180, s.tensile_strength);
+    return type(iksph::mohr_coulomb<>(s.cohesion, s.friction_angle_deg * std::numbers::pi / 180,
+                                      s.tensile_strength),
+                s.criterion_length);
   }
 };
 struct rankine {
   static constexpr std::string_view name = "rankine";
-  using type = iksph::rankine<>;
-  static type make(const scene_spec& s) { return type(s.tensile_strength); }
+  using type = iksph::regularised<iksph::rankine<>>;
+  static type make(const scene_spec& s) {
+    return type(iksph::rankine<>(s.tensile_strength), s.criterion_length);
+  }
 };
 
 // --- Pair rules: [method] pair_rule -------------------------------------------------------------

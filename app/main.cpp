@@ -46,6 +46,8 @@ int check(const std::vector<std::string>& files, std::optional<int> resolution) 
       run_options o;
       o.check_only = true;
       const run_outcome r = dispatch(s, o);
+      if (const std::string w = criterion_length_warning(s); !w.empty())
+        std::fprintf(stderr, "iksph check: %s\n", w.c_str());
       std::printf(
           "%s: ok (%s: %d x %d particles = %zu + %zu boundary, dx %.4g m, %zu wells, %zu "
           "fractures, %s, %s, %s rule, %.4g %s)\n",

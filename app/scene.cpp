@@ -307,6 +307,16 @@ std::string read_text(const std::filesystem::path& file) {
 
 }  // namespace
 
+std::string criterion_length_warning(const scene_spec& s) {
+  const double lc = s.criterion_length, dx = s.dx();
+  if (!(lc > 0) || lc >= 2 * dx) return {};
+  return s.file.string() +
+         ": field 'method.criterion_length': warning: l_c = " + format_number(lc) +
+         " m is below 2 dx = " + format_number(2 * dx) +
+         " m: the average is not resolved and initiation depends on dx again (use 0 for the "
+         "local criterion, or >= 2 dx)";
+}
+
 const char* to_string(kernel_choice k) { return kernels::name(static_cast<std::size_t>(k)); }
 const char* to_string(criterion_choice c) { return criteria::name(static_cast<std::size_t>(c)); }
 const char* to_string(pair_rule_choice p) { return pair_rules::name(static_cast<std::size_t>(p)); }
@@ -421,6 +431,8 @@ scene_spec read_scene(const std::filesystem::path& file) {
     s.kernel = r.entry<kernel_choice, kernels>("kernel");
     s.criterion = r.entry<criterion_choice, criteria>("criterion");
     s.pair_rule = r.entry<pair_rule_choice, pair_rules>("pair_rule");
+    s.criterion_length =
+        r.number("criterion_length", non_negative("m (0 = local, the paper)", 10), 0.0);
     s.shield_radius = r.number("shield_radius", {0, 2, true, true, "h"}, 0.45);
     s.viscosity_alpha = r.number("viscosity_alpha", non_negative("", 10), 1.0);
     s.viscosity_beta = r.number("viscosity_beta", non_negative("", 10), 1.0);

@@ -71,7 +71,10 @@ struct scene_spec {
   kernel_choice kernel{};        ///< default: cubic_spline
   criterion_choice criterion{};  ///< default: mohr_coulomb
   pair_rule_choice pair_rule{};  ///< default: paper
-  double shield_radius = 0.45;   ///< h (shielded pair rule)
+  /// l_c, m: the criterion on the stress averaged over l_c (fracture/regularised.hpp); 0 =
+  /// local (the paper). Physical: not rescaled by apply_resolution.
+  double criterion_length = 0;
+  double shield_radius = 0.45;  ///< h (shielded pair rule)
   double viscosity_alpha = 1, viscosity_beta = 1, viscosity_eta2 = 0.01;
   double artificial_stress = 0;  ///< epsilon; 0 = off
   int artificial_stress_exponent = 4;
@@ -127,6 +130,11 @@ void apply_resolution(scene_spec& s, int resolution);
 /// inside the particle region, no fracture overlapping a well, no natural fracture touching water
 /// at set-up). Throws scene_error. Called by read_scene and apply_resolution.
 void validate_geometry(const scene_spec& s);
+
+/// The warning of `iksph check` for method.criterion_length: empty when l_c = 0 or l_c >= 2 dx,
+/// else a message (0 < l_c < 2 dx: the average spans too few particles to be resolved and
+/// initiation depends on dx again).
+std::string criterion_length_warning(const scene_spec& s);
 
 /// Names used in files and messages (kernel, criterion, pair rule: the table's names).
 const char* to_string(kernel_choice k);

@@ -64,6 +64,12 @@ add_test(NAME app/resolution_scaling
 set_tests_properties(app/resolution_scaling PROPERTIES LABELS app ENVIRONMENT "${_env}"
   PASS_REGULAR_EXPRESSION "B2: 100 x 100 particles = 10000 \\+ [0-9]+ boundary.* 600 Pa/step")
 
+# --- `iksph check` warns when 0 < method.criterion_length < 2 dx -----------------------------------
+add_test(NAME app/criterion_length_warning
+  COMMAND iksph_app check "${CMAKE_CURRENT_SOURCE_DIR}/criterion_length_small.toml")
+set_tests_properties(app/criterion_length_warning PROPERTIES LABELS app ENVIRONMENT "${_env}"
+  PASS_REGULAR_EXPRESSION "field 'method.criterion_length': warning: l_c = 0.03 m is below 2 dx = 0.05 m")
+
 # --- A short run, read back by VTK and plotted ---------------------------------------------------
 set(_quick "${CMAKE_CURRENT_BINARY_DIR}/quick")
 add_test(NAME app/run_quick
