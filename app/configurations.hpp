@@ -27,6 +27,7 @@
 #include "iksph/kernel/cubic_spline.hpp"
 #include "iksph/kernel/wendland_c2.hpp"
 
+#include "criterion.hpp"
 #include "scene.hpp"
 
 namespace iksph_app {
@@ -70,22 +71,23 @@ struct wendland_c2 {
 };
 
 // --- Fracture criteria: [method] criterion ------------------------------------------------------
-// Each wrapped in regularised<> (fracture/regularised.hpp): [method] criterion_length = l_c; 0 is
-// the local criterion, exactly (the paper's results unchanged).
+// Each wrapped in app_criterion<> (criterion.hpp): [method] criterion_length = l_c
+// (fracture/regularised.hpp) and criterion_at (fracture/surface_extrapolated.hpp); l_c = 0 at the
+// particle is the local criterion, exactly (the paper's results unchanged).
 struct mohr_coulomb {
   static constexpr std::string_view name = "mohr_coulomb";
-  using type = iksph::regularised<iksph::mohr_coulomb<>>;
+  using type = app_criterion<iksph::mohr_coulomb<>>;
   static type make(const scene_spec& s) {
     return type(iksph::mohr_coulomb<>(s.cohesion, s.friction_angle_deg * std::numbers::pi / 180,
                                       s.tensile_strength),
-                s.criterion_length);
+                s.criterion_length, s.criterion_at_wall);
   }
 };
 struct rankine {
   static constexpr std::string_view name = "rankine";
-  using type = iksph::regularised<iksph::rankine<>>;
+  using type = app_criterion<iksph::rankine<>>;
   static type make(const scene_spec& s) {
-    return type(iksph::rankine<>(s.tensile_strength), s.criterion_length);
+    return type(iksph::rankine<>(s.tensile_strength), s.criterion_length, s.criterion_at_wall);
   }
 };
 

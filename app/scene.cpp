@@ -451,6 +451,13 @@ scene_spec read_scene(const std::filesystem::path& file) {
     s.pair_rule = r.entry<pair_rule_choice, pair_rules>("pair_rule");
     s.criterion_length =
         r.number("criterion_length", non_negative("m (0 = local, the paper)", 10), 0.0);
+    s.criterion_at_wall = r.choice("criterion_at", {"particle", "wall"}, "particle") == "wall";
+    if (s.criterion_at_wall && s.criterion_length > 0)
+      fail(file, t && t->get("criterion_at") ? line_of(*t->get("criterion_at")) : r.line(),
+           "method.criterion_at",
+           "\"wall\" judges the local stress at the wall, but method.criterion_length = " +
+               format_number(s.criterion_length) + " m asks for the stress averaged over l_c",
+           "\"particle\" (any criterion_length) or \"wall\" with criterion_length = 0");
     s.shield_radius = r.number("shield_radius", {0, 2, true, true, "h"}, 0.45);
     s.viscosity_alpha = r.number("viscosity_alpha", non_negative("", 10), 1.0);
     s.viscosity_beta = r.number("viscosity_beta", non_negative("", 10), 1.0);

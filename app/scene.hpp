@@ -80,6 +80,10 @@ struct scene_spec {
   /// l_c, m: the criterion on the stress averaged over l_c (fracture/regularised.hpp); 0 =
   /// local (the paper). Physical: not rescaled by apply_resolution.
   double criterion_length = 0;
+  /// Where a wall particle is judged: at its own position (false, the paper) or on its stress
+  /// extrapolated half a spacing to the wall it faces (true: [method] criterion_at = "wall",
+  /// fracture/surface_extrapolated.hpp). Not with criterion_length > 0.
+  bool criterion_at_wall = false;
   double shield_radius = 0.45;  ///< h (shielded pair rule)
   double viscosity_alpha = 1, viscosity_beta = 1, viscosity_eta2 = 0.01;
   double artificial_stress = 0;  ///< epsilon; 0 = off

@@ -11,9 +11,10 @@ failure event with two closed forms, printing both:
 
 Asserted (exit status 1 otherwise): the first failure is tensile, on the first ring
 (r < a + dx), on the S_max axis (within half a ring spacing) when S_max > S_min, and within
-TOLERANCE of P_b(r1): the SPH criterion is evaluated at the particles, whose first row sits at r1.
-The issue's target is P_b(a) within 5%; it needs a criterion evaluated at the wall (a free-surface
-treatment, issue #15 item 2): when it lands, switch TARGET to "wall".
+TOLERANCE of the TARGET closed form. The scenes say `criterion_at = "wall"`: the first ring is
+judged on its stress extrapolated half a spacing to the wall (fracture/surface_extrapolated.hpp),
+so the target is Hubbert-Willis at the wall, P_b(a) (issue #15). With criterion_at = "particle"
+the SPH lands at P_b(r1) instead (TARGET = "row"; docs/validation.md has both).
 
 Usage: run_breakdown.py IKSPH WORKDIR [--resolution N] SCENE...
 """
@@ -25,7 +26,7 @@ import tomllib
 from pathlib import Path
 
 TOLERANCE = 0.05
-TARGET = "row"  # "row": P_b(r1); "wall": P_b(a) (issue #15's acceptance, after item 2)
+TARGET = "wall"  # "wall": P_b(a) (issue #15's acceptance); "row": P_b(r1) (criterion_at = "particle")
 
 
 def closed_forms(sc, dx):
