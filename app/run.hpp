@@ -123,6 +123,7 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
                             typename Config::integrator(sc.cfl, sc.damping)};
   pol.boundary = model.boundary;
+  if (sc.layer_at_rest) pol.boundary.velocity = iksph::layer_velocity::at_rest;
   pol.fracture = Config::fracture_entry::make(sc);    // the table's entry (configurations.hpp)
   pol.pair_rule = Config::pair_rule_entry::make(sc);  // the table's entry (configurations.hpp)
   pol.viscosity.alpha = sc.viscosity_alpha;

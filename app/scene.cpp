@@ -502,6 +502,8 @@ scene_spec read_scene(const std::filesystem::path& file) {
             : boundary_stress_choice::kirsch;
     boundary_stress_line =
         t && t->get("boundary_stress") ? line_of(*t->get("boundary_stress")) : r.line();
+    s.layer_at_rest =
+        r.choice("layer_velocity", {"extrapolated", "at_rest"}, "extrapolated") == "at_rest";
     ramp_given = t && t->contains("ramp_steps");
     s.ramp_steps = static_cast<std::size_t>(r.integer("ramp_steps", 0, 100000000, "steps", 0));
     r.finish();

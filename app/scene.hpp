@@ -99,6 +99,10 @@ struct scene_spec {
   /// The initial stress: the far field everywhere, or the Kirsch field around the (one) well.
   initial_field_choice initial_field = initial_field_choice::uniform;
   std::size_t ramp_steps = 0;
+  /// The confining layer's boundary particles at rest ([confining] layer_velocity = "at_rest":
+  /// energy conserving, clamped sides; boundary/stress_layer.hpp) instead of moving with their
+  /// partners' local deformation ("extrapolated", the default and the paper scenes').
+  bool layer_at_rest = false;
   /// What the confining layer holds: the far field, or the Kirsch field of the (one) well at
   /// the current water pressure.
   boundary_stress_choice boundary_stress = boundary_stress_choice::far_field;

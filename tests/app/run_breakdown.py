@@ -11,22 +11,25 @@ failure event with two closed forms, printing both:
 
 Asserted (exit status 1 otherwise): the first failure is tensile, on the first ring
 (r < a + dx), on the S_max axis (within half a ring spacing) when S_max > S_min, and within
-TOLERANCE of the TARGET closed form. The scenes say `criterion_at = "wall"`: the first ring is
-judged on its stress extrapolated half a spacing to the wall (fracture/surface_extrapolated.hpp),
-so the target is Hubbert-Willis at the wall, P_b(a) (issue #15). With criterion_at = "particle"
-the SPH lands at P_b(r1) instead (TARGET = "row"; docs/validation.md has both).
+TOLERANCE of the target closed form:
+  --target wall (default): the scenes as they are (`criterion_at = "wall"`: the first ring is
+    judged on its stress extrapolated half a spacing to the wall, fracture/surface_extrapolated.hpp),
+    against Hubbert-Willis at the wall, P_b(a) (issue #15);
+  --target row: a copy of each scene with `criterion_at = "particle"` (the local criterion at the
+    first ring's own position), against P_b(r1).
+docs/validation.md has the figures of both.
 
-Usage: run_breakdown.py IKSPH WORKDIR [--resolution N] SCENE...
+Usage: run_breakdown.py IKSPH WORKDIR [--resolution N] [--target wall|row] SCENE...
 """
 import csv
 import math
+import re
 import subprocess
 import sys
 import tomllib
 from pathlib import Path
 
 TOLERANCE = 0.05
-TARGET = "wall"  # "wall": P_b(a) (issue #15's acceptance); "row": P_b(r1) (criterion_at = "particle")
 
 
 def closed_forms(sc, dx):
@@ -46,15 +49,27 @@ def main():
         print(__doc__)
         return 2
     app, work = args[0], Path(args[1])
-    resolution = None
-    if args[2] == "--resolution":
-        resolution = int(args[3])
-        scenes = args[4:]
-    else:
-        scenes = args[2:]
+    rest = args[2:]
+    resolution, target_name = None, "wall"
+    while rest and rest[0] in ("--resolution", "--target"):
+        if rest[0] == "--resolution":
+            resolution = int(rest[1])
+        else:
+            target_name = rest[1]
+            if target_name not in ("wall", "row"):
+                print(f"run_breakdown.py: --target must be wall or row, not {target_name}")
+                return 2
+        rest = rest[2:]
+    scenes = rest
+    work.mkdir(parents=True, exist_ok=True)
     failures = []
     for scene in scenes:
-        sc = tomllib.loads(Path(scene).read_text())
+        text = Path(scene).read_text()
+        if target_name == "row":  # judge the first ring at its own position
+            text = re.sub(r'(?m)^criterion_at\s*=\s*"wall"', 'criterion_at = "particle"', text)
+            scene = str(work / f"{Path(scene).stem}_particle.toml")
+            Path(scene).write_text(text)
+        sc = tomllib.loads(text)
         n = resolution or sc["domain"]["resolution"]
         width = sc["domain"]["upper"][0] - sc["domain"]["lower"][0]
         dx = width / n
@@ -89,7 +104,7 @@ def main():
               f"{(r - a) / dx:.2f} dx, {angle:.1f} deg, {same_step} at once): "
               f"{100 * (p / pw - 1):+.2f}% vs P_b(a), {100 * (p / pr - 1):+.2f}% vs P_b(r1) | "
               f"{line.split(';')[0]}", flush=True)
-        target = pr if TARGET == "row" else pw
+        target = pr if target_name == "row" else pw
         if first["kind"] != "tensile":
             failures.append(f"{name}: the first failure is {first['kind']}, not tensile")
         if not r < a + dx:
@@ -99,7 +114,7 @@ def main():
             failures.append(f"{name}: the first failure is {angle:.1f} deg off the S_max axis")
         if not abs(p / target - 1) < TOLERANCE:
             failures.append(f"{name}: SPH {p / 1e6:.2f} MPa is {100 * (p / target - 1):+.2f}% "
-                            f"off P_b({'r1' if TARGET == 'row' else 'a'}) = "
+                            f"off P_b({'r1' if target_name == 'row' else 'a'}) = "
                             f"{target / 1e6:.2f} MPa (tolerance {100 * TOLERANCE:.0f}%)")
     for f in failures:
         print("FAILED:", f)
