@@ -14,7 +14,7 @@
 namespace {
 const char* usage =
     "usage: initiation [--slit] [--cells N] [--length LC] [--rankine] [--no-filter]\n"
-    "                  [--fast-to P] [--hold STEPS] [--rate PA_PER_STEP]\n"
+    "                  [--fast-to P] [--hold STEPS] [--progress K]\n"
     "  --slit       a 0.16 m plate with a water-filled slit (a = 0.02 m), no confining stress,\n"
     "               1000 Pa/step at 160 across (default: the paper's HF-NF model, case B2,\n"
     "               200 Pa/step at 300 across); the rate keeps its Pa/s at other N\n"
@@ -23,7 +23,8 @@ const char* usage =
     "  --rankine    Rankine instead of Mohr-Coulomb\n"
     "  --no-filter  average around every intact particle (regularised_filter::off)\n"
     "  --fast-to P  ramp at 10 x the rate to P Pa, hold, then the rate\n"
-    "  --hold S     hold steps at the reference resolution (default 3000)\n";
+    "  --hold S     hold steps at the reference resolution (default 3000)\n"
+    "  --progress K print the step and pressure every K steps to stderr\n";
 }
 
 int main(int argc, char** argv) {
@@ -53,12 +54,17 @@ int main(int argc, char** argv) {
       prm.prefilter = false;
     } else if (args.is("--fast-to")) {
       if (int rc = number(prm.fast_to, "--fast-to")) return rc;
+    } else if (args.is("--progress")) {
+      double n = 0;
+      if (int rc = number(n, "--progress")) return rc;
+      prm.progress_every = static_cast<std::size_t>(n);
     } else if (args.is("--hold")) {
       double h = 0;
       if (int rc = number(h, "--hold")) return rc;
       prm.hold_steps = static_cast<std::size_t>(h);
     } else {
-      return args.unknown("--slit, --cells, --length, --rankine, --no-filter, --fast-to, --hold");
+      return args.unknown(
+          "--slit, --cells, --length, --rankine, --no-filter, --fast-to, --hold, --progress");
     }
   }
   if (slit) {

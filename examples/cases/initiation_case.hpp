@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <ctime>
 #include <optional>
 
@@ -52,6 +53,7 @@ struct initiation_parameters {
   std::size_t hold_steps = 3000;
   double cfl = 0.3;
   std::size_t max_steps = 2000000;  ///< at `cells` (not scaled)
+  std::size_t progress_every = 0;   ///< print step and pressure to stderr this often (0: never)
 };
 
 struct initiation_result {
@@ -129,6 +131,9 @@ initiation_result run_initiation_with(const initiation_parameters& prm) {
       slow = true;
     }
     s.step();
+    if (prm.progress_every && s.step_count() % prm.progress_every == 0)
+      std::fprintf(stderr, "step %zu, p %.4f MPa, %zu events\n", s.step_count(),
+                   s.water_pressure() / 1e6, s.events().size());
     const auto& ev = s.events();
     if (ev.size() == seen) continue;
     for (std::size_t k = seen; k < ev.size() && !res.first_failure; ++k)
