@@ -42,7 +42,7 @@ double initiation_mpa(const iksph::cases::initiation_parameters& p, const char* 
 
 }  // namespace
 
-TEST_CASE("notched plate: local initiation keeps falling with dx; regularised lies above it",
+TEST_CASE("notched plate: local initiation keeps falling with dx, regularised converges",
           "[slow][regularised][notch]") {
   const int cells[3] = {40, 80, 160};
   double local[3], reg[3];
@@ -56,11 +56,13 @@ TEST_CASE("notched plate: local initiation keeps falling with dx; regularised li
   // factor near sqrt(2); 1.2 leaves room for the coarse end, where the tip is only 5 dx long.
   CHECK(local[0] / local[1] > 1.2);
   CHECK(local[1] / local[2] > 1.2);
-  // Regularised: averaging lowers the tip stress, so it initiates above the local criterion.
-  // Issue #15 asks for converging figures (differences falling); at these resolutions they do
-  // NOT converge (28.25, 57.24 MPa at l_c = 2.5 and 5 dx: docs/validation.md, "Regularised
-  // initiation"), so that is printed above, not asserted.
+  // Regularised: averaging lowers the tip stress, so it initiates above the local criterion;
+  // once l_c is resolved (5 and 10 dx) the figure settles: 28.25, 57.24, 55.88 MPa measured
+  // (differences 50.6%, 2.4%). 5% on the last difference: issue #15's tolerance for resolution
+  // independence.
   for (int k = 0; k < 3; ++k) CHECK(reg[k] > local[k]);
+  CHECK(std::abs(reg[2] - reg[1]) < std::abs(reg[1] - reg[0]));
+  CHECK(std::abs(reg[2] - reg[1]) / reg[2] < 0.05);
 }
 
 // The HF-NF model (the paper's case B2: 10/10 MPa, theta 50 deg, Mohr-Coulomb c = 25 MPa,

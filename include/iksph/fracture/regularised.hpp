@@ -50,7 +50,8 @@ enum class regularised_filter : std::uint8_t {
 /// (a finite load as dx -> 0), where the local criterion fails when the stress of the first
 /// particle row does (it grows like K / sqrt(dx): the initiation load falls by about sqrt(2)
 /// per halving of dx). It must span a few particles to be resolved: for l_c < 2 dx the average
-/// holds few neighbours and initiation depends on dx again (`iksph check` warns). l_c may
+/// holds few neighbours and initiation depends on dx again (`iksph check` warns); measured
+/// (docs/validation.md, "Regularised initiation"), the figure settles from about 5 dx on. l_c may
 /// exceed the kernel support: the wrapper bins the particles in its own cells of size l_c.
 ///
 /// **Free surfaces, cracks, wells.** The average runs over the material only: damaged and
