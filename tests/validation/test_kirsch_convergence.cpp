@@ -2,9 +2,9 @@
 // concentric rings, the hole filled with stress-free ghost sites (water at p_w = 0) seen through
 // the moving-ghost pair rule, the gradient correction (randles_libersky), the confining layer at
 // rest (layer_velocity::at_rest, the energy-conserving layer: test_confined_energy.cpp) with
-// hourglass control, started from the Kirsch field and relaxed to the SPH's own equilibrium. Measured: the relative L2 over
-// a + 2dx <= r <= 4a at a/dx = 8, 16, 32 and the first row's hoop stress against Kirsch at the
-// particles' own radius (the row where fracture starts).
+// hourglass control, started from the Kirsch field and relaxed to the SPH's own equilibrium.
+// Measured: the relative L2 over a + 2dx <= r <= 4a at a/dx = 8, 16, 32 and the first row's hoop
+// stress against Kirsch at the particles' own radius (the row where fracture starts).
 #include <cmath>
 #include <cstdio>
 
