@@ -17,16 +17,11 @@
 #include "iksph/presets/elastic_solid.hpp"
 
 #include "cases/kirsch_case.hpp"
+#include "support/rest_layer.hpp"
 
 namespace {
 
-/// The stress layer with its boundary particles at rest, built from scene::add_stress_layer's.
-struct rest_layer : iksph::stress_layer<2> {
-  rest_layer() = default;
-  rest_layer(const iksph::stress_layer<2>& b) : iksph::stress_layer<2>(b) {  // NOLINT: implicit
-    velocity = iksph::layer_velocity::at_rest;
-  }
-};
+using iksph::testing::rest_layer;
 struct body_fitted : iksph::presets::elastic_solid<2> {
   using boundary = rest_layer;
   using hourglass = iksph::ganzenmueller_hourglass<double>;
