@@ -67,7 +67,7 @@ TEST_CASE("free hole wall: the first row's hoop stress within 10% of Kirsch at a
 
 // a/dx = 8, 16, 32: falling, <= 2.5% at 16 and <= 2% at 32 (issue #15), the first row within 6%
 // at 16. Measured (session 8): 0.42%, 0.24%, 0.20%; first row 2.89%, 1.11%, 0.43%. The issue
-// also asks for an observed order >= 0.8: measured 0.81 from 8 to 16 but 0.53 from 8 to 32, so
+// also asks for an observed order >= 0.8: measured 0.81 from 8 to 16 but 0.54 from 8 to 32, so
 // that target is NOT met. What stops the fall is a particle-to-particle scatter of s_rr of about
 // 25 kPa (0.25% of S_xx) at every radius that does not shrink with dx (the rings are not a
 // lattice: docs/validation.md); the mean error falls at about second order. The order asserted
