@@ -96,6 +96,16 @@ struct surface_extrapolated {
       return inner_.evaluate(s[0], s[1], s[2]);
     };
     if (depth_ == 0) return local();
+    const auto intact = static_cast<std::uint8_t>(particle_state::intact);
+    const scalar_type R = v.support;
+    // Most particles face no wall: one cheap scan of the row before any fit.
+    bool faces_wall = false;
+    for (const auto j : v.nl(static_cast<index_type>(i)))
+      if (j < ps.n_real && ps.state[j] != intact && (ps.x[j] - ps.x[i]).squaredNorm() < R * R) {
+        faces_wall = true;
+        break;
+      }
+    if (!faces_wall) return local();
     constexpr int nc = Dim == 2 ? 4 : 6;  // stress components: xx yy xy [zz] | xx yy zz xy xz yz
     auto components = [&](std::size_t j) {
       std::array<scalar_type, nc> c{};
@@ -108,13 +118,11 @@ struct surface_extrapolated {
       return c;
     };
     const auto ci = components(i);
-    const scalar_type R = v.support;
     vec n = vec::Zero();
     mat M = mat::Zero();
     std::array<vec, nc> b{};
     for (auto& bc : b) bc.setZero();
     int count = 0;
-    const auto intact = static_cast<std::uint8_t>(particle_state::intact);
     for (const auto j : v.nl(static_cast<index_type>(i))) {
       if (j >= ps.n_real) continue;  // boundary layers: neither wall nor material of the fit
       const vec d = ps.x[j] - ps.x[i];
