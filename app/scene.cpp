@@ -311,6 +311,14 @@ std::string read_text(const std::filesystem::path& file) {
 
 std::string criterion_length_warning(const scene_spec& s) {
   const double lc = s.criterion_length, dx = s.dx();
+  if (lc > 5 * dx)
+    return s.file.string() +
+           ": field 'method.criterion_length': warning: l_c = " + format_number(lc) +
+           " m is above 5 dx = " + format_number(5 * dx) +
+           " m: the app runs without hourglass control, and at l_c = 10 dx a zero-energy mode "
+           "at the overstressed tip unloads the average under slow loading (a slit initiated "
+           "57% late; docs/validation.md, \"Regularised initiation\"): use l_c <= 5 dx, or a "
+           "library configuration with randles_libersky and ganzenmueller_hourglass";
   if (!(lc > 0) || lc >= 2 * dx) return {};
   return s.file.string() +
          ": field 'method.criterion_length': warning: l_c = " + format_number(lc) +

@@ -149,9 +149,10 @@ void apply_resolution(scene_spec& s, int resolution);
 /// at set-up). Throws scene_error. Called by read_scene and apply_resolution.
 void validate_geometry(const scene_spec& s);
 
-/// The warning of `iksph check` for method.criterion_length: empty when l_c = 0 or l_c >= 2 dx,
-/// else a message (0 < l_c < 2 dx: the average spans too few particles to be resolved and
-/// initiation depends on dx again).
+/// The warning of `iksph check` for method.criterion_length: empty when l_c = 0 or
+/// 2 dx <= l_c <= 5 dx, else a message (0 < l_c < 2 dx: the average spans too few particles to
+/// be resolved and initiation depends on dx again; l_c > 5 dx: the app has no hourglass control,
+/// and an overstressed tip's zero-energy mode unloads the average).
 std::string criterion_length_warning(const scene_spec& s);
 
 /// Names used in files and messages (kernel, criterion, pair rule: the table's names).

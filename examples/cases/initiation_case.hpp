@@ -9,12 +9,17 @@
 #include <cstdio>
 #include <ctime>
 #include <optional>
+#include <vector>
 
 #include "iksph/analysis/characteristic_loads.hpp"
+#include "iksph/analytic/crack.hpp"
 #include "iksph/base/material.hpp"
 #include "iksph/core/stepper.hpp"
+#include "iksph/correction/randles_libersky.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"
 #include "iksph/fracture/regularised.hpp"
+#include "iksph/hourglass/ganzenmueller.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/hfnf_model.hpp"
 
@@ -26,6 +31,26 @@ struct regularised_iksph : presets::two_phase_iksph<2> {
   using fracture = regularised<Inner>;
 };
 
+/// The same with the opening rule (moving ghosts with shielding, interaction/pair_rule.hpp):
+/// the water-filled slit's faces carry the water pressure and open as Sneddon's crack does
+/// (docs/validation.md, "Pressurised crack"), where the paper's rule over-opens 1.4-1.6 x.
+template <class Inner>
+struct regularised_opening : regularised_iksph<Inner> {
+  using pair_rule = extrapolated_pair_rule<double, true>;
+};
+
+/// `Base` with gradient correction and hourglass control (randles_libersky +
+/// ganzenmueller_hourglass). Needed with a regularised criterion at fine resolution: the tip
+/// particles then carry several times the strength before the average does, and without
+/// hourglass control a zero-energy mode grows there under slow loading and unloads the
+/// averaging region (measured at a/dx = 20: the averaged s1 falls to 0.64 of the continuum's,
+/// docs/validation.md, "Regularised initiation").
+template <class Base>
+struct stabilised : Base {
+  using correction = randles_libersky<2>;
+  using hourglass = ganzenmueller_hourglass<double>;
+};
+
 enum class initiation_geometry {
   hfnf,  ///< the paper's HF-NF model (Sect. 6.2, case B2): a well, two HFs, two NFs
   slit,  ///< a square plate with one water-filled slit along x through its centre, no well
@@ -33,17 +58,28 @@ enum class initiation_geometry {
 
 struct initiation_parameters {
   initiation_geometry geometry = initiation_geometry::hfnf;
-  int cells = 100;        ///< particles along x
-  double length = 0;      ///< l_c, m (0: the local criterion)
-  bool rankine = false;   ///< Rankine (sigma_t) instead of Mohr-Coulomb (c, phi, sigma_t)
-  bool prefilter = true;  ///< regularised_filter::convex (false: off)
+  int cells = 100;         ///< particles along x
+  double length = 0;       ///< l_c, m (0: the local criterion)
+  bool rankine = false;    ///< Rankine (sigma_t) instead of Mohr-Coulomb (c, phi, sigma_t)
+  bool prefilter = true;   ///< regularised_filter::convex (false: off)
+  bool opening = false;    ///< the opening pair rule (regularised_opening) instead of the paper's
+  bool stabilise = false;  ///< gradient correction + hourglass control (stabilised<>)
+  /// Slit only: the boundary layer carries the Westergaard field of the slit at the current
+  /// pressure (analytic/crack.hpp), so the plate is a window of an infinite one (false: the
+  /// layer holds the confining stress, a finite plate).
+  bool infinite = false;
+  /// Slit only, > 0: a probe instead of an initiation run. The criterion never fails; the run
+  /// follows the same loading path and stops once p_l reaches `probe` Pa (after the hold, with
+  /// a fast ramp), then samples the row above the slit's line ahead of the tip
+  /// (initiation_result::probe).
+  double probe = 0;
   double young = 17e9, poisson = 0.14, density = 2600;  ///< the paper's rock
   double cohesion = 25e6, friction_deg = 45, tensile = 25.5e6;
   double sx = 10e6, sy = 10e6;     ///< confining stresses, Pa, compression positive
   double half_width = 0.5;         ///< the plate is [-w, w]^2, m
   double slit_half_length = 0.02;  ///< slit: from (-a, 0) to (a, 0), m
-  /// Loading rate, Pa/step at `reference_cells`; at `cells` it is scaled by reference/cells
-  /// (the CFL step scales with dx: the same rate in Pa/s).
+  /// Loading rate, Pa/step at `reference_cells` and CFL 0.3; at `cells` it is scaled by
+  /// reference/cells and by cfl/0.3 (the step scales with dx and the CFL number: the same Pa/s).
   double rate = 200;
   int reference_cells = 300;
   std::size_t balance_steps = 3000;  ///< at reference_cells (scaled like the steps)
@@ -61,12 +97,23 @@ struct initiation_result {
   std::optional<characteristic_load<double>> first_failure;  ///< first failure event anywhere
   std::size_t particles = 0, steps = 0;
   double wall_seconds = 0, cpu_seconds = 0;
+  /// initiation_parameters::probe: one row per particle of the first row above the slit line
+  /// (0 < y < dx), a - l_c/2 <= x <= a + 3 l_c/2; the field at the final pressure `pressure`.
+  struct probe_row {
+    double x, y;                  ///< m
+    double syy, syy_exact;        ///< SPH and Westergaard sigma_yy, Pa (tension positive)
+    double avg_s1, avg_s1_exact;  ///< averaged s1 over l_c: SPH (filter off) and continuum, Pa
+  };
+  std::vector<probe_row> probe;
+  double pressure = 0;  ///< p_l when the run stopped, Pa
 };
 
-/// Runs the case with `Inner` (mohr_coulomb<> or rankine<>) until its initiation.
-template <class Inner>
+/// Runs the case with `Config` (regularised_iksph<Inner> or regularised_opening<Inner>, Inner =
+/// mohr_coulomb<> or rankine<>) until its initiation.
+template <class Config>
 initiation_result run_initiation_with(const initiation_parameters& prm) {
-  using config = regularised_iksph<Inner>;
+  using config = Config;
+  using Inner = typename config::fracture::inner_type;
   using st = stepper<config>;
   const double pi = 3.14159265358979323846;
   const auto mat = elastic_material<>::from_young(prm.young, prm.poisson, prm.density);
@@ -92,18 +139,34 @@ initiation_result run_initiation_with(const initiation_parameters& prm) {
   m.support = kernel.support();
   m.poisson = prm.poisson;
   auto model = scene::build_hfnf(m, eos);
+  scene::hfnf_kirsch_layer<double> window;  // the Westergaard field on the layer, per Pa
+  if (prm.infinite && prm.geometry == initiation_geometry::slit) {
+    const auto& ps = model.particles;
+    for (std::size_t g = ps.n_real; g < ps.size(); ++g) {
+      const auto f =
+          analytic::westergaard(1.0, prm.slit_half_length, prm.poisson, ps.x[g][0], ps.x[g][1]);
+      tensor_t<double, 2> t;
+      t << f.xx, f.xy, f.xy, f.yy;
+      window.per_pascal.push_back(t);
+      window.at_zero.push_back(tensor_t<double, 2>::Zero());
+    }
+    window.apply(model.boundary, 0.0);
+  }
   typename st::policies pol{kernel, eos, typename config::stress_model(mat.shear_modulus()),
                             typename config::integrator(prm.cfl)};
   pol.boundary = model.boundary;
+  const bool probing = prm.probe > 0 && prm.geometry == initiation_geometry::slit;
+  const double strength = probing ? 1e15 : prm.tensile;  // a probe never fails (1e15 Pa)
   Inner inner = [&] {
     if constexpr (std::is_same_v<Inner, rankine<>>)
-      return Inner(prm.tensile);
+      return Inner(strength);
     else
-      return Inner(prm.cohesion, prm.friction_deg * pi / 180, prm.tensile);
+      return Inner(probing ? 1e15 : prm.cohesion, prm.friction_deg * pi / 180, strength);
   }();
   pol.fracture = regularised<Inner>(
       inner, prm.length, prm.prefilter ? regularised_filter::convex : regularised_filter::off);
-  const double rate = prm.rate / scale;
+  // The step scales with dx and with the CFL number: the rate keeps its Pa/s at both.
+  const double rate = prm.rate / scale * (prm.cfl / 0.3);
   auto& sch = pol.fluid_loading.schedule;
   sch.balance_steps = scaled(prm.balance_steps);
   const bool fast = prm.fast_to > 0;
@@ -131,6 +194,9 @@ initiation_result run_initiation_with(const initiation_parameters& prm) {
       slow = true;
     }
     s.step();
+    if (window.active()) window.apply(s.policy().boundary, s.water_pressure());
+    // A probe stops at p_l >= probe, but not before the hold of a fast ramp is over.
+    if (probing && s.water_pressure() >= prm.probe && (!fast || s.step_count() >= slow_from)) break;
     if (prm.progress_every && s.step_count() % prm.progress_every == 0)
       std::fprintf(stderr, "step %zu, p %.4f MPa, %zu events\n", s.step_count(),
                    s.water_pressure() / 1e6, s.events().size());
@@ -149,15 +215,39 @@ initiation_result run_initiation_with(const initiation_parameters& prm) {
     if (res.initiation) break;
   }
   res.steps = s.step_count();
+  res.pressure = s.water_pressure();
+  if (probing) {
+    const auto& ps = s.particles();
+    const double a = prm.slit_half_length, lc = prm.length, p = s.water_pressure();
+    regularised<Inner> avg(inner, lc, regularised_filter::off);
+    avg.prepare(criterion_view<2, double>{ps, s.neighbours(), kernel.support(), dx});
+    for (std::size_t i = 0; i < ps.n_real; ++i) {
+      const double x = ps.x[i][0], y = ps.x[i][1];
+      if (ps.state[i] != 0 || !(y > 0 && y < dx) || x < a - lc / 2 || x > a + 1.5 * lc) continue;
+      const auto e = analytic::averaged_westergaard(a, prm.poisson, lc, x, y);
+      const double c = (e.xx + e.yy) / 2, d = std::hypot((e.xx - e.yy) / 2, e.xy);
+      res.probe.push_back({x, y, ps.stress(i)(1, 1),
+                           analytic::westergaard(p, a, prm.poisson, x, y).yy,
+                           avg.averaged_principal(ps, i)[0], p * std::max(c + d, e.zz)});
+    }
+  }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
   return res;
 }
 
-/// run_initiation_with<rankine<>> or <mohr_coulomb<>> as `prm.rankine` says.
+/// run_initiation_with the criterion (`prm.rankine`), the pair rule (`prm.opening`) and the
+/// stabilisation (`prm.stabilise`) asked for.
 inline initiation_result run_initiation(const initiation_parameters& prm) {
-  return prm.rankine ? run_initiation_with<rankine<>>(prm)
-                     : run_initiation_with<mohr_coulomb<>>(prm);
+  const auto pick = [&]<class Base>() {
+    return prm.stabilise ? run_initiation_with<stabilised<Base>>(prm)
+                         : run_initiation_with<Base>(prm);
+  };
+  if (prm.opening)
+    return prm.rankine ? pick.template operator()<regularised_opening<rankine<>>>()
+                       : pick.template operator()<regularised_opening<mohr_coulomb<>>>();
+  return prm.rankine ? pick.template operator()<regularised_iksph<rankine<>>>()
+                     : pick.template operator()<regularised_iksph<mohr_coulomb<>>>();
 }
 
 }  // namespace iksph::cases

@@ -85,6 +85,11 @@ add_test(NAME app/criterion_length_warning
   COMMAND iksph_app check "${CMAKE_CURRENT_SOURCE_DIR}/criterion_length_small.toml")
 set_tests_properties(app/criterion_length_warning PROPERTIES LABELS app ENVIRONMENT "${_env}"
   PASS_REGULAR_EXPRESSION "field 'method.criterion_length': warning: l_c = 0.03 m is below 2 dx = 0.05 m")
+# ... and when l_c > 5 dx (the app has no hourglass control; docs/validation.md)
+add_test(NAME app/criterion_length_large_warning
+  COMMAND iksph_app check "${CMAKE_CURRENT_SOURCE_DIR}/criterion_length_large.toml")
+set_tests_properties(app/criterion_length_large_warning PROPERTIES LABELS app ENVIRONMENT "${_env}"
+  PASS_REGULAR_EXPRESSION "field 'method.criterion_length': warning: l_c = 0.15 m is above 5 dx = 0.125 m: the app runs without hourglass control")
 
 # --- A short run, read back by VTK and plotted ---------------------------------------------------
 set(_quick "${CMAKE_CURRENT_BINARY_DIR}/quick")

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include <catch2/catch.hpp>
@@ -187,6 +189,50 @@ TEST_CASE("westergaard: crack faces, the crack line ahead of the tip, K_I, equil
     }
     CHECK(worst <= 1e-6);
   }
+}
+
+TEST_CASE("averaged westergaard and the continuum non-local initiation of a Griffith crack",
+          "[analytic]") {
+  using iksph::analytic::averaged_westergaard;
+  using iksph::analytic::nonlocal_rankine_initiation;
+  using iksph::analytic::westergaard;
+  const double a = 0.02, nu = 0.14, st = 25.5e6;
+  // Mean-value property: off the crack, sigma_xx + sigma_yy = 2 Re Z - 2 dp is harmonic, so its
+  // average over any disc clear of the crack with a radial weight is its centre value; only the
+  // quadrature error is left (smooth integrand: ~1e-10 here). The deviatoric part is not
+  // harmonic: its average differs (the check that the average is not the point value).
+  for (const auto& [x0, y0, lc] :
+       {std::tuple{3 * a, 2 * a, 0.1 * a}, std::tuple{a, 0.8 * a, 0.5 * a},
+        std::tuple{-1.5 * a, 0.0, 0.4 * a}}) {
+    const auto avg = averaged_westergaard(a, nu, lc, x0, y0);
+    const auto pt = westergaard(1.0, a, nu, x0, y0);
+    CHECK(std::abs((avg.xx + avg.yy) - (pt.xx + pt.yy)) <= 1e-8);
+    CHECK(std::abs(avg.zz - pt.zz) <= 1e-8);
+  }
+  // At the tip: l_c = a/2 (the slit of docs/validation.md, "Regularised initiation"). The
+  // midpoint rule converges: 80 x 160 against 160 x 320 within 1e-3 (measured 2.4e-4; the
+  // r^-1/2 singularity inside the disc limits the order).
+  const auto coarse = nonlocal_rankine_initiation(st, a, nu, 0.01);
+  const auto fine = nonlocal_rankine_initiation(st, a, nu, 0.01, 160, 320);
+  std::printf(
+      "non-local Rankine at a Griffith crack, a = 2 cm, l_c = 1 cm: %.4f MPa (%.4f MPa "
+      "at 2 x the points), the average peaks %.3f l_c ahead of the tip\n",
+      coarse.pressure / 1e6, fine.pressure / 1e6, (coarse.x - a) / 0.01);
+  CHECK(std::abs(coarse.pressure / fine.pressure - 1) <= 1e-3);
+  CHECK(coarse.x > a);  // ahead of the tip, inside the averaging radius
+  CHECK(coarse.x < a + 0.01);
+  // Small l_c: the K field dominates, p = sigma_t sqrt(l_c) / (C K per Pa) (1 + O(sqrt(l_c/a))):
+  // p / sqrt(l_c) at l_c / a = 1/100, 1/400, 1/1600 approaches a limit with differences that
+  // halve for each quartering of l_c (the O(sqrt(l_c / a)) correction): ratio 2 +- 10%.
+  double q[3];
+  const double f[3] = {0.01, 0.0025, 0.000625};
+  for (int k = 0; k < 3; ++k)
+    q[k] = nonlocal_rankine_initiation(st, a, nu, f[k] * a).pressure / std::sqrt(f[k] * a);
+  const double ratio = (q[0] - q[1]) / (q[1] - q[2]);
+  std::printf("non-local Rankine, small l_c: p / sqrt(l_c) %.5g %.5g %.5g, difference ratio %.3f\n",
+              q[0], q[1], q[2], ratio);
+  CHECK(ratio == Approx(2.0).epsilon(0.1));
+  CHECK_THROWS_AS(nonlocal_rankine_initiation(st, a, nu, 0.0), std::invalid_argument);
 }
 
 TEST_CASE("sneddon: opening profile, maximum and volume", "[analytic]") {

@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "iksph/analytic/crack.hpp"
+
 #include "cases/initiation_case.hpp"
 
 namespace {
@@ -63,6 +65,45 @@ TEST_CASE("notched plate: local initiation keeps falling with dx, regularised co
   for (int k = 0; k < 3; ++k) CHECK(reg[k] > local[k]);
   CHECK(std::abs(reg[2] - reg[1]) < std::abs(reg[1] - reg[0]));
   CHECK(std::abs(reg[2] - reg[1]) / reg[2] < 0.05);
+}
+
+// The same slit computed right, so that the regularised criterion meets its continuum limit:
+// the opening rule (moving ghosts with shielding: the faces carry the water pressure and open as
+// Sneddon's crack, docs/validation.md "Pressurised crack"), gradient correction and hourglass
+// control (cases::stabilised: without it a zero-energy mode grows at the overstressed tip under
+// slow loading and the run at 160 across initiates at 55 MPa), and a window of an infinite plate
+// (the boundary layer carries the slit's Westergaard field at the current pressure). The
+// continuum limit, analytic::nonlocal_rankine_initiation (the Westergaard field averaged with
+// the same bell weight; tests/unit/test_analytic.cpp), is 35.30 MPa for a = 2 cm, l_c = 1 cm,
+// sigma_t = 25.5 MPa. Fast ramp to 20 MPa (below every initiation), hold, then 1000 Pa/step at
+// 160 across (the same Pa/s coarser, CFL 0.2).
+TEST_CASE("slit computed right: regularised initiation converges to the continuum limit",
+          "[slow][regularised][notch]") {
+  const double exact =
+      iksph::analytic::nonlocal_rankine_initiation(25.5e6, 0.02, 0.14, 0.01).pressure / 1e6;
+  const int cells[3] = {40, 80, 160};
+  double reg[3], err[3];
+  for (int k = 0; k < 3; ++k) {
+    auto p = slit(cells[k], 0.01);
+    p.opening = true;
+    p.stabilise = true;
+    p.cfl = 0.2;
+    p.infinite = true;
+    p.fast_to = 20e6;
+    reg[k] = initiation_mpa(p, "slit computed right, l_c");
+    err[k] = reg[k] / exact - 1;
+  }
+  std::printf(
+      "slit computed right: continuum limit %.3f MPa; SPH %+.2f%% %+.2f%% %+.2f%% "
+      "(l_c = 2.5, 5, 10 dx)\n",
+      exact, 100 * err[0], 100 * err[1], 100 * err[2]);
+  // The error falls as l_c / dx grows (measured -20.3%, -9.5%, +3.5%: 28.15, 31.95, 36.54 MPa),
+  // and at l_c = 10 dx the SPH figure lies within 5% of the continuum's (issue #15's tolerance;
+  // what is left is the discretisation of the tip at a/dx = 20: held at 36 MPa, the averaged s1
+  // ahead of the tip is 0.970 of the continuum's).
+  CHECK(std::abs(err[1]) < std::abs(err[0]));
+  CHECK(std::abs(err[2]) < std::abs(err[1]));
+  CHECK(std::abs(err[2]) < 0.05);
 }
 
 // The HF-NF model (the paper's case B2: 10/10 MPa, theta 50 deg, Mohr-Coulomb c = 25 MPa,
