@@ -108,8 +108,9 @@ struct initiation_result {
   double pressure = 0;  ///< p_l when the run stopped, Pa
 };
 
-/// Runs the case with `Config` (regularised_iksph<Inner> or regularised_opening<Inner>, Inner =
-/// mohr_coulomb<> or rankine<>) until its initiation.
+/// Runs the case with `Config` (regularised_iksph<Inner> or regularised_opening<Inner>, either
+/// possibly wrapped in stabilised<>; Inner = mohr_coulomb<> or rankine<>) until its initiation
+/// (or, with `prm.probe`, until p_l reaches the probe pressure).
 template <class Config>
 initiation_result run_initiation_with(const initiation_parameters& prm) {
   using config = Config;
