@@ -225,11 +225,11 @@ initiation_result run_initiation_with(const initiation_parameters& prm) {
     for (std::size_t i = 0; i < ps.n_real; ++i) {
       const double x = ps.x[i][0], y = ps.x[i][1];
       if (ps.state[i] != 0 || !(y > 0 && y < dx) || x < a - lc / 2 || x > a + 1.5 * lc) continue;
-      const auto e = analytic::averaged_westergaard(a, prm.poisson, lc, x, y);
-      const double c = (e.xx + e.yy) / 2, d = std::hypot((e.xx - e.yy) / 2, e.xy);
+      const double e =
+          analytic::major_principal(analytic::averaged_westergaard(a, prm.poisson, lc, x, y));
       res.probe.push_back({x, y, ps.stress(i)(1, 1),
                            analytic::westergaard(p, a, prm.poisson, x, y).yy,
-                           avg.averaged_principal(ps, i)[0], p * std::max(c + d, e.zz)});
+                           avg.averaged_principal(ps, i)[0], p * e});
     }
   }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

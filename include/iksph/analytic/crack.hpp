@@ -40,6 +40,14 @@ crack_stress<Scalar> westergaard(Scalar dp, Scalar a, Scalar nu, Scalar x, Scala
   return r;
 }
 
+/// The largest principal stress of a plane-strain crack_stress, max(in-plane major, sigma_zz):
+/// what Rankine judges.
+template <class Scalar>
+Scalar major_principal(const crack_stress<Scalar>& s) {
+  const Scalar c = (s.xx + s.yy) / 2, d = std::hypot((s.xx - s.yy) / 2, s.xy);
+  return std::max(c + d, s.zz);
+}
+
 /// The Westergaard field (per unit face pressure, dp = 1) averaged around (x0, y0) with the
 /// bell weight of fracture/regularised.hpp, w(r) = (1 - r^2 / lc^2)^2 for r < lc: the continuum
 /// limit of `regularised<>` at a pressurised crack |x| < a in an infinite plate (the crack line
@@ -93,9 +101,7 @@ nonlocal_initiation<Scalar> nonlocal_rankine_initiation(Scalar sigma_t, Scalar a
   if (!(a > 0) || !(lc > 0) || !(sigma_t > 0))
     throw std::invalid_argument("nonlocal_rankine_initiation: 'a', 'lc' and 'sigma_t' must be > 0");
   const auto s1_at = [&](Scalar x0) {
-    const auto s = averaged_westergaard(a, nu, lc, x0, Scalar(0), nr, nt);
-    const Scalar c = (s.xx + s.yy) / 2, d = std::hypot((s.xx - s.yy) / 2, s.xy);
-    return std::max(c + d, s.zz);
+    return major_principal(averaged_westergaard(a, nu, lc, x0, Scalar(0), nr, nt));
   };
   Scalar best_x = a, best = s1_at(a);
   const Scalar step = lc / 20;
