@@ -23,7 +23,7 @@ FLOOR = {
     "base": 0, "analytic": 0,
     "kernel": 1, "eos": 1, "stress": 1, "viscosity": 1, "stabilisation": 1, "correction": 1,
     "hourglass": 1, "fracture": 1, "interaction": 1, "loading": 1, "momentum": 1, "search": 1,
-    "integrate": 1, "boundary": 1,
+    "integrate": 1, "boundary": 1, "contact": 1,
     "presets": 2, "core": 2,
     "drive": 3, "analysis": 3, "scene": 3, "io": 3,
 }

@@ -216,6 +216,11 @@ crack_result run_crack(
   pol.fluid_loading.schedule.max_pressure = prm.pressure;
   // Dynamic relaxation: damping near critical for the lowest mode of the plate.
   pol.integrator.set_damping(2 * 3.14159265358979 * mat.s_wave_speed() / (2 * b));
+  // With contact (contact/concept.hpp) the water band is a crack along x.
+  if constexpr (contact_t<Config>::enabled)
+    for (std::size_t i = 0; i < blk.particles.n_real; ++i)
+      if (blk.particles.state[i] != static_cast<std::uint8_t>(particle_state::intact))
+        pol.contact.set_crack_plane(blk.particles.n_real, i, vec(0, 1));
   configure(pol);
 
   crack_result res;

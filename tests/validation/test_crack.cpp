@@ -7,6 +7,7 @@
 
 #include "iksph/analytic/crack.hpp"
 #include "iksph/boundary/stress_layer.hpp"
+#include "iksph/contact/coulomb.hpp"
 #include "iksph/interaction/pair_rule.hpp"
 #include "iksph/loading/two_phase_loading.hpp"
 #include "iksph/presets/elastic_solid.hpp"
@@ -27,6 +28,9 @@ struct shielded_rule : water_loaded {
 };
 struct moving_rule : water_loaded {  // moving ghosts with shielding: the opening rule
   using pair_rule = iksph::extrapolated_pair_rule<double, true>;
+};
+struct contact_rule : moving_rule {  // open cracks: the opening rule's ghosts
+  using contact = iksph::coulomb_contact<2>;
 };
 
 template <class Config>
@@ -153,4 +157,19 @@ TEST_CASE("Pressurised crack: the opening rule (moving ghosts + shielding) again
   }
   CHECK(m10.error_s1 < m5.error_s1);
   CHECK(m10.error_opening < m5.error_opening);
+}
+
+// With Coulomb contact (contact/coulomb.hpp, as presets::hydrofrac): the one-particle water band
+// starts open (its effective normal stress p - sigma_y = 1 MPa is tensile) and is then the
+// opening rule's ghost. Without that switch, a contact band carried in the continuum (-p I on an
+// ordinary particle, paper pair rule) opened 1.6 times too wide (measured at a/dx 5: opening
+// error 65%, centre ratio 1.64), the reason open cracks are ghosts.
+TEST_CASE("Pressurised crack with contact: an open crack is the opening rule's",
+          "[validation][crack][contact]") {
+  const auto c5 = run<contact_rule>("contact", 5, 20000, 0.2);
+  CHECK(c5.settled);
+  CHECK(c5.failures == 0);
+  CHECK(c5.error_opening < 0.05);
+  CHECK(c5.opening_ratio_centre > 0.9);
+  CHECK(c5.opening_ratio_centre < 1.1);
 }

@@ -8,6 +8,7 @@
 #include "iksph/base/pair_term.hpp"
 #include "iksph/base/particles.hpp"
 #include "iksph/boundary/concept.hpp"
+#include "iksph/contact/concept.hpp"
 #include "iksph/correction/concept.hpp"
 #include "iksph/eos/concept.hpp"
 #include "iksph/fracture/concept.hpp"
@@ -44,7 +45,8 @@ using pair_terms_t = typename pair_terms_of<C>::type;
 ///   artificial_stress, correction, hourglass, fracture, pair_rule, fluid_loading,
 ///   neighbour_search, integrator, boundary; optionally momentum (symmetric_momentum when
 ///   absent, momentum/forms.hpp), discrimination (flood_discrimination when absent,
-///   loading/discrimination.hpp) and pair_terms (a std::tuple of the Config's own pair terms,
+///   loading/discrimination.hpp), contact (no_contact when absent: failed particles are frozen
+///   ghosts; contact/coulomb.hpp) and pair_terms (a std::tuple of the Config's own pair terms,
 ///   base/pair_term.hpp; none when absent). The presets name every slot.
 /// Derive from a preset and override one slot:
 ///   struct mine : presets::elastic_solid<2> { using kernel = wendland_c2<2>; };
@@ -100,6 +102,9 @@ consteval bool check_config() {
   static_assert(
       Discrimination<discrimination_t<C>>,
       "Config::discrimination must model iksph::Discrimination (iksph/loading/discrimination.hpp)");
+  static_assert(ContactModel<contact_t<C>>,
+                "Config::contact must model iksph::ContactModel (iksph/contact/concept.hpp)");
+  static_assert(contact_t<C>::dimension == D, "Config::contact must have the Config's dimension");
   static_assert(MomentumForm<momentum_form_t<C>>,
                 "Config::momentum must model iksph::MomentumForm (iksph/momentum/forms.hpp)");
   static_assert(

@@ -3,14 +3,17 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "iksph/base/neighbour_list.hpp"
 #include "iksph/base/pair_term.hpp"
 #include "iksph/base/particles.hpp"
 #include "iksph/base/types.hpp"
+#include "iksph/contact/concept.hpp"
 #include "iksph/core/config.hpp"
 #include "iksph/core/pair_sweeps.hpp"
 #include "iksph/core/stepper_options.hpp"
@@ -41,6 +44,8 @@ struct policy_set {
       typename Config::neighbour_search{};
   /// Who becomes water (loading/discrimination.hpp; optional slot, the paper's flood).
   [[no_unique_address]] discrimination_t<Config> discrimination = discrimination_t<Config>{};
+  /// What failed particles carry (contact/concept.hpp; optional slot, none: frozen ghosts).
+  [[no_unique_address]] contact_t<Config> contact = contact_t<Config>{};
   /// The Config's own pair terms, in the order they are added (optional slot).
   [[no_unique_address]] pair_terms_t<Config> pair_terms = pair_terms_t<Config>{};
 };
@@ -88,6 +93,7 @@ struct engine {
   using momentum_type = momentum_form_t<Config>;
   using pair_rule_type = typename Config::pair_rule;
   using tracker_type = detail::fracture_tracker<scalar_type, dimension>;
+  using contact_type = contact_t<Config>;
   using pair_scalar = float;  // the kernel-gradient cache's precision (core/pair_sweeps.hpp)
 
   /// The engine's five compile-time switches; every other feature is a policy of its own.
@@ -95,6 +101,9 @@ struct engine {
   static constexpr bool has_states = Config::fracture::enabled || Config::fluid_loading::enabled;
   static constexpr bool has_energy = Config::eos::uses_energy;
   static constexpr bool has_correction = Config::correction::enabled;
+  /// Failed particles carry a contact law and move (contact/concept.hpp) instead of being frozen
+  /// ghosts of the failed-neighbour rule.
+  static constexpr bool has_contact = has_states && contact_type::enabled;
   /// A per-particle B: the gradient correction, or C_i of moving ghosts.
   static constexpr bool has_b = has_correction || (has_states && pair_rule_type::extrapolates);
   /// Pair terms heat the particles (read only when the EOS uses energy).
@@ -116,6 +125,12 @@ struct engine {
   tracker_type tracker;                   // fracture events and shielding (empty when unused)
   scalar_type t = 0, c = 0, h = 0, spacing = 0, support2 = 0, skin_half2 = 0;
   std::size_t step = 0, rebuilds = 0;
+  /// Contact: closed failed particles whose trial opens them this step; for each open one its
+  /// two face partners (-1: none), their separation along the crack normal at opening (m) and
+  /// whether they have since separated by the stepper's widening margin.
+  std::vector<std::uint8_t> opening, widened;
+  std::vector<std::int64_t> partner_plus, partner_minus;
+  std::vector<scalar_type> separation;
 
   /// Calls f(term) for every enabled pair term, in order.
   template <class F>
@@ -129,6 +144,14 @@ struct engine {
 
   [[nodiscard]] bool intact(std::size_t i) const {
     return ps.state[i] == static_cast<std::uint8_t>(particle_state::intact);
+  }
+  /// Particle i is frozen: failed, and open when there is a contact model (xi_i = 0: no kernel
+  /// gradient, no motion; a ghost in its neighbours' rows).
+  [[nodiscard]] bool frozen(std::size_t i) const {
+    if constexpr (has_contact)
+      return !intact(i) && pol.contact.is_open(i);
+    else
+      return !intact(i);
   }
   /// The row of i is clean (every neighbour intact, no pair cut); always true without states.
   [[nodiscard]] bool clean(std::size_t i) const {

@@ -39,7 +39,7 @@ void velocity_gradient_pass(E& e) {
   e.cache.g.resize(e.nl.pair_count());  // allocates only when the list grew
   const auto arrays = sweep_arrays_of(e);
   const auto gradient = [&e](S r2) { return pair_gradient(e, r2); };
-  const auto failed = [&e](index_type j) { return j < e.ps.n_real && !e.intact(j); };
+  const auto failed = [&e](index_type j) { return j < e.ps.n_real && e.frozen(j); };
   constexpr damaged_row_rule rule{rule_type::failed_in_velocity_gradient,
                                   E::has_states && rule_type::extrapolates, E::has_correction};
   const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(e.ps.n_real);
@@ -55,7 +55,7 @@ void velocity_gradient_pass(E& e) {
       clean_velocity_gradient<E::has_correction>(arrays, i, row, len, g_row, gradient, a, m);
     } else {
       if constexpr (E::has_states) {
-        if (!e.intact(i)) {
+        if (e.frozen(i)) {
           e.ws.l[i].setZero();
           continue;
         }
@@ -144,7 +144,7 @@ template <class E, class Ghost>
 bool add_ghost(const E& e, std::size_t i, index_type j, std::size_t q, const Ghost& g0,
                typename E::vector_type& acc) {
   using S = typename E::scalar_type;
-  if (j < e.ps.n_real && !e.intact(j)) {
+  if (j < e.ps.n_real && e.frozen(j)) {
     Ghost g = g0;
     g.pressure = e.ps.state[j] == static_cast<std::uint8_t>(particle_state::water)
                      ? S(e.pol.fluid_loading.pressure_at(j, e.ps.x[j]))
@@ -221,7 +221,7 @@ typename E::vector_type acceleration_of(E& e, std::size_t i, bool clean_ok) {
                              e.cache.g.data() + off, heat);
   } else {
     if constexpr (E::has_states)
-      if (!e.intact(i)) return V::Zero();  // xi_i = 0: frozen
+      if (e.frozen(i)) return V::Zero();  // xi_i = 0
     acc = general_row_momentum(e, i, heat);
   }
   if constexpr (E::has_heat) e.ws.heat[i] = typename E::scalar_type(0.5) * heat;

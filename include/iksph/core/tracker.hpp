@@ -2,6 +2,7 @@
 // log.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -28,6 +29,14 @@ class fracture_tracker {
 
   static bool intact(const particles_type& ps, std::size_t i) {
     return ps.state[i] == static_cast<std::uint8_t>(particle_state::intact);
+  }
+
+  /// With a contact model failed particles keep their stress and velocity (contact/concept.hpp).
+  void keep_failed(bool keep) noexcept { keep_ = keep; }
+  /// The particles that failed in the last check (in index order), and the mode each failed in.
+  [[nodiscard]] const std::vector<index_type>& fresh() const noexcept { return fresh_; }
+  [[nodiscard]] failure_mode mode(std::size_t i) const {
+    return static_cast<failure_mode>(mode_[i]);
   }
 
   /// Sets failed particles stress free and at rest (they are frozen: xi = 0).
@@ -70,11 +79,46 @@ class fracture_tracker {
         mode_[i] = static_cast<std::uint8_t>(criterion.evaluate(s[0], s[1], s[2]));
       }
     }
+    return commit(ps, nl, disc, flood_radius, step, time, pressure);
+  }
+
+  /// The weak planes of a contact model (contact/concept.hpp): every intact real particle that
+  /// carries one is judged by `contact.plane_check` at its stress with the pore pressure of its
+  /// wettest water neighbour within `flood_radius` (`pore(j)`: the pressure of water particle j,
+  /// Pa; 0 without a water neighbour). Failures and flooding as check_failures.
+  template <class Contact, class Disc, class Pore>
+  bool check_planes(particles_type& ps, const neighbour_list& nl, const Contact& contact,
+                    Disc& disc, Scalar flood_radius, std::size_t step, Scalar time, Scalar pressure,
+                    const Pore& pore) {
+    const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps.n_real);
+    mode_.assign(ps.n_real, static_cast<std::uint8_t>(failure_mode::none));
+    const Scalar r2 = flood_radius * flood_radius;
+    IKSPH_OMP_PARALLEL_FOR
+    for (std::ptrdiff_t k = 0; k < nr; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      if (!intact(ps, i) || !contact.has_plane(i)) continue;
+      Scalar p = 0;
+      for (const index_type j : nl(static_cast<index_type>(i)))
+        if (j < ps.n_real && ps.state[j] == static_cast<std::uint8_t>(particle_state::water) &&
+            (ps.x[j] - ps.x[i]).squaredNorm() <= r2)
+          p = std::max(p, Scalar(pore(j)));
+      Scalar zz = 0;
+      if constexpr (Dim == 2) zz = ps.tau_zz[i] - ps.p[i];
+      mode_[i] = static_cast<std::uint8_t>(contact.plane_check(i, ps.stress(i), zz, p));
+    }
+    return commit(ps, nl, disc, flood_radius, step, time, pressure);
+  }
+
+ private:
+  /// Marks the particles with a mode in mode_ as damaged, logs them, floods.
+  template <class Disc>
+  bool commit(particles_type& ps, const neighbour_list& nl, Disc& disc, Scalar flood_radius,
+              std::size_t step, Scalar time, Scalar pressure) {
     fresh_.clear();
     for (std::size_t i = 0; i < ps.n_real; ++i) {
       if (mode_[i] == static_cast<std::uint8_t>(failure_mode::none)) continue;
       ps.state[i] = static_cast<std::uint8_t>(particle_state::damaged);
-      clear_failed(ps, i);
+      if (!keep_) clear_failed(ps, i);
       const auto kind = mode_[i] == static_cast<std::uint8_t>(failure_mode::tensile)
                             ? event_kind::tensile_failure
                             : event_kind::shear_failure;
@@ -85,6 +129,7 @@ class fracture_tracker {
     return !fresh_.empty() || flooded;
   }
 
+ public:
   /// Water particle discrimination by the model `disc` (loading/discrimination.hpp), starting
   /// from the damaged particles `seeds` (every damaged particle when `all`); each particle it
   /// wets becomes water at once, stress free, with a `wetted` event. Returns true if any did.
@@ -95,7 +140,7 @@ class fracture_tracker {
     bool any = false;
     disc.flood(discrimination_view<Dim, Scalar>{ps, nl, radius, seeds, all}, [&](index_type i) {
       ps.state[i] = static_cast<std::uint8_t>(particle_state::water);
-      clear_failed(ps, i);
+      if (!keep_) clear_failed(ps, i);
       events_.push_back({step, time, pressure, i, ps.x[i], event_kind::wetted});
       any = true;
     });
@@ -106,25 +151,28 @@ class fracture_tracker {
   /// pair of intact particles is cut where a failed particle lies within `radius` of the segment
   /// between them and projects strictly inside it: 2 if a water particle cuts it (a water-filled
   /// crack lies between them), else 0 (a dry one).
-  void compute_shielding(const particles_type& ps, const neighbour_list& nl, Scalar radius) {
+  /// `frozen(k)` says whether real particle k is a ghost (failed; with contact, failed and open).
+  template <class Frozen>
+  void compute_shielding(const particles_type& ps, const neighbour_list& nl, Scalar radius,
+                         const Frozen& frozen) {
     w_.assign(nl.indices.size(), 1);
     const Scalar r2 = radius * radius;
     const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps.n_real);
     IKSPH_OMP_PARALLEL_FOR
     for (std::ptrdiff_t k = 0; k < nr; ++k) {
       const std::size_t i = static_cast<std::size_t>(k);
-      if (!intact(ps, i)) continue;
+      if (frozen(i)) continue;
       const auto row = nl(static_cast<index_type>(i));
       bool any_failed = false;
-      for (const index_type m : row) any_failed = any_failed || (m < ps.n_real && !intact(ps, m));
+      for (const index_type m : row) any_failed = any_failed || (m < ps.n_real && frozen(m));
       if (!any_failed) continue;
       for (std::size_t a = 0; a < row.size(); ++a) {
         const index_type j = row[a];
-        if (j < ps.n_real && !intact(ps, j)) continue;
+        if (j < ps.n_real && frozen(j)) continue;
         const auto dij = ps.x[j] - ps.x[i];
         const Scalar len2 = dij.squaredNorm();
         for (const index_type m : row) {
-          if (m >= ps.n_real || intact(ps, m)) continue;
+          if (m >= ps.n_real || !frozen(m)) continue;
           const auto dim = ps.x[m] - ps.x[i];
           const Scalar t = dim.dot(dij);
           if (t <= 0 || t >= len2) continue;
@@ -153,6 +201,7 @@ class fracture_tracker {
   std::vector<event_type> events_;
   std::vector<std::uint8_t> mode_, w_;
   std::vector<index_type> fresh_;
+  bool keep_ = false;
 };
 
 }  // namespace iksph::detail
