@@ -2,6 +2,7 @@
 #pragma once
 
 #include "iksph/analysis/characteristic_loads.hpp"
+#include "iksph/analysis/modes.hpp"
 #include "iksph/analytic/beam.hpp"
 #include "iksph/analytic/crack.hpp"
 #include "iksph/analytic/kirsch.hpp"
