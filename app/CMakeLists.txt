@@ -6,10 +6,10 @@
 #   - standalone: cmake -S app -B build/app (adds the library from .. and the tests in
 #     ../tests/app).
 # Options:
-#   IKSPH_APP_ALL_CONFIGURATIONS (ON): build every configuration of configurations.hpp (today 12:
-#     kernel {cubic_spline, wendland_c2} x criterion {mohr_coulomb, rankine} x pair rule {paper,
-#     shielded, moving}), one translation unit each; OFF builds only the 2P-IKSPH default
-#     (quick builds).
+#   IKSPH_APP_ALL_CONFIGURATIONS (ON): build every configuration of configurations.hpp (today 16:
+#     kernel {cubic_spline, wendland_c2} x criterion {mohr_coulomb, rankine} x pair rule and
+#     contact {paper, shielded, moving, paper with coulomb contact}), one translation unit each;
+#     OFF builds only the 2P-IKSPH default (quick builds).
 cmake_minimum_required(VERSION 3.21...3.25)
 
 set(_iksph_app_standalone OFF)
@@ -77,7 +77,7 @@ endforeach()
 message(STATUS "iksph app: ${_app_configurations} configuration(s), one translation unit each")
 
 add_executable(iksph_app
-  main.cpp scene.cpp output.cpp dispatch.cpp ${_app_instances})
+  main.cpp scene.cpp output.cpp analysis.cpp dispatch.cpp ${_app_instances})
 set_target_properties(iksph_app PROPERTIES OUTPUT_NAME iksph)
 target_include_directories(iksph_app PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(iksph_app PRIVATE

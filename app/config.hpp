@@ -1,6 +1,6 @@
 // What one of the app's pre-built configurations is (app_config); which ones are built:
-// configurations.hpp (kernel x criterion x pair rule, compile time). Viscosity, artificial
-// stress and damping are run-time parameters of the policies.
+// configurations.hpp (kernel x criterion x pair rule and contact, compile time). Viscosity,
+// artificial stress and damping are run-time parameters of the policies.
 #pragma once
 
 #include <filesystem>
@@ -45,12 +45,15 @@ struct switchable_artificial_stress {
 static_assert(iksph::ArtificialStress<switchable_artificial_stress>);
 
 /// 2P-IKSPH (presets::two_phase_iksph<2>) with one entry of each axis of the app's table
-/// (configurations.hpp): the scene's kernel, criterion and pair rule.
+/// (configurations.hpp): the scene's kernel, criterion and pair rule with its contact model
+/// (iksph::no_contact for the paper's entries: the type a Config without the slot gets, so their
+/// results are those of the preset bit for bit; coulomb_contact: presets::hydrofrac's).
 template <class KernelEntry, class CriterionEntry, class PairRuleEntry>
 struct app_config : iksph::presets::two_phase_iksph<2> {
   using kernel = typename KernelEntry::type;
   using fracture = typename CriterionEntry::type;
   using pair_rule = typename PairRuleEntry::type;
+  using contact = typename PairRuleEntry::contact_type;
   using artificial_stress = switchable_artificial_stress;
   /// The table's entries: how run_scene builds the criterion and the pair rule from the scene.
   using fracture_entry = CriterionEntry;

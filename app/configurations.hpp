@@ -12,15 +12,29 @@
 //
 // Adding a criterion (or a kernel, a pair rule): include its header here and add its entry to
 // the axis; nothing else (app/README.md).
+//
+// The pair-rule axis also carries the contact model ([method] contact): each of its entries is
+// one (pair_rule, contact) pair the app is built with, named by `name` (the pair rule) and
+// `contact` (contact_choice; none when the entry has no `contact`). Which pairs exist is decided
+// here only: the scene maps its pair_rule and contact to the entry with both (interaction_of),
+// and refuses a pair that has no entry. A contact entry gives `contact_type` and
+// `make_contact`; the others are the paper's frozen ghosts (iksph::no_contact, the same type as
+// a Config without a contact slot: bit-identical results).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 #include <tuple>
+#include <vector>
 
+#include "iksph/contact/concept.hpp"
+#include "iksph/contact/coulomb.hpp"
 #include "iksph/fracture/mohr_coulomb.hpp"
 #include "iksph/fracture/regularised.hpp"
 #include "iksph/interaction/pair_rule.hpp"
@@ -32,30 +46,59 @@
 
 namespace iksph_app {
 
-/// True when `names` is not empty and its names are distinct, non-empty whole string literals
-/// (to_string hands out names[i].data()).
+/// The contact model of an entry of the pair-rule axis: its `contact`, else none.
+template <class Entry>
+constexpr contact_choice contact_of_entry() {
+  if constexpr (requires { Entry::contact; })
+    return Entry::contact;
+  else
+    return contact_choice::none;
+}
+
+/// True when `names` is not empty, its names are non-empty whole string literals and no two
+/// entries share both name and contact (entries of one name differ in their contact model).
 template <std::size_t N>
-constexpr bool usable_names(const std::array<std::string_view, N>& names) {
+constexpr bool usable_entries(const std::array<std::string_view, N>& names,
+                              const std::array<contact_choice, N>& contacts) {
   for (std::size_t i = 0; i < N; ++i) {
     if (names[i].empty() || names[i].data()[names[i].size()] != '\0') return false;
     for (std::size_t j = 0; j < i; ++j)
-      if (names[i] == names[j]) return false;
+      if (names[i] == names[j] && contacts[i] == contacts[j]) return false;
   }
   return N > 0;
 }
 
-/// One axis of the table: its entries (each with `name` and `type`); the first is the default.
+/// One axis of the table: its entries (each with `name` and `type`, in the pair-rule axis also
+/// `contact`); the first is the default.
 template <class... Entries>
 struct axis {
   static constexpr std::size_t size = sizeof...(Entries);
   static constexpr std::array<std::string_view, size> names{Entries::name...};
-  static_assert(usable_names(names), "an axis needs at least one entry, with distinct names");
+  static constexpr std::array<contact_choice, size> contacts{contact_of_entry<Entries>()...};
+  static_assert(usable_entries(names, contacts),
+                "an axis needs at least one entry, with distinct names (or, for one name, "
+                "distinct contact models)");
   /// The I-th entry.
   template <std::size_t I>
   using entry = std::tuple_element_t<I, std::tuple<Entries...>>;
 
   /// The name of entry i, null-terminated.
   [[nodiscard]] static const char* name(std::size_t i) { return names.at(i).data(); }
+  /// The contact model of entry i.
+  [[nodiscard]] static contact_choice contact(std::size_t i) { return contacts.at(i); }
+  /// The distinct names, in table order (the scene's allowed values).
+  [[nodiscard]] static std::vector<std::string> distinct_names() {
+    std::vector<std::string> out;
+    for (const auto n : names)
+      if (std::find(out.begin(), out.end(), n) == out.end()) out.emplace_back(n);
+    return out;
+  }
+  /// The entry of name `n` and contact `c`, if the table has it.
+  [[nodiscard]] static std::optional<std::size_t> find(std::string_view n, contact_choice c) {
+    for (std::size_t i = 0; i < size; ++i)
+      if (names[i] == n && contacts[i] == c) return i;
+    return std::nullopt;
+  }
 };
 
 namespace table {
@@ -91,21 +134,39 @@ struct rankine {
   }
 };
 
-// --- Pair rules: [method] pair_rule -------------------------------------------------------------
+// --- Pair rules and contact: [method] pair_rule, contact ----------------------------------------
+// An entry without `contact` has none (contact_type no_contact: failed particles are frozen
+// ghosts, the paper). With contact no neighbour is a ghost and a shielding rule would cut the
+// pairs the contact loads (check_config refuses it): only "paper" has a contact entry for now.
 struct paper {
   static constexpr std::string_view name = "paper";
   using type = iksph::paper_pair_rule<>;
+  using contact_type = iksph::no_contact<2>;
   static type make(const scene_spec&) { return type{}; }
 };
 struct shielded {
   static constexpr std::string_view name = "shielded";
   using type = iksph::shielded_pair_rule<>;
+  using contact_type = iksph::no_contact<2>;
   static type make(const scene_spec& s) { return type(s.shield_radius); }
 };
 struct moving {
   static constexpr std::string_view name = "moving";
   using type = iksph::extrapolated_pair_rule<double, true>;
+  using contact_type = iksph::no_contact<2>;
   static type make(const scene_spec& s) { return type(s.shield_radius); }
+};
+/// pair_rule = "paper" with contact = "coulomb" (presets::hydrofrac's pair): failed particles
+/// keep their mass and carry Coulomb contact (contact/coulomb.hpp, docs/contact.md).
+struct paper_coulomb {
+  static constexpr std::string_view name = "paper";
+  static constexpr contact_choice contact = contact_choice::coulomb;
+  using type = iksph::paper_pair_rule<>;
+  using contact_type = iksph::coulomb_contact<2>;
+  static type make(const scene_spec&) { return type{}; }
+  static contact_type make_contact(const scene_spec& s) {
+    return contact_type(s.residual_friction_angle_deg);
+  }
 };
 
 }  // namespace table
@@ -113,7 +174,17 @@ struct moving {
 // The axes (app/CMakeLists.txt reads these three lines to count the configurations).
 using kernels = axis<table::cubic_spline, table::wendland_c2>;
 using criteria = axis<table::mohr_coulomb, table::rankine>;
-using pair_rules = axis<table::paper, table::shielded, table::moving>;
+using pair_rules = axis<table::paper, table::shielded, table::moving, table::paper_coulomb>;
+
+/// The scene's contact names ([method] contact), indexed by contact_choice.
+inline constexpr std::array<const char*, 2> contact_names{"none", "coulomb"};
+
+/// The entry of the pair-rule axis for [method] pair_rule = `rule` and contact = `c`; empty when
+/// the app is not built with that pair (the scene's error lists the pairs it has).
+inline std::optional<pair_rule_choice> interaction_of(std::string_view rule, contact_choice c) {
+  const auto k = pair_rules::find(rule, c);
+  return k ? std::optional<pair_rule_choice>(pair_rule_choice(*k)) : std::nullopt;
+}
 
 // --- The configurations: kernels x criteria x pair_rules -----------------------------------------
 

@@ -50,12 +50,15 @@ int check(const std::vector<std::string>& files, std::optional<int> resolution) 
         std::fprintf(stderr, "iksph check: %s\n", w.c_str());
       std::printf(
           "%s: ok (%s: %d x %d particles = %zu + %zu boundary, dx %.4g m, %zu wells, %zu "
-          "fractures, %s, %s, %s rule, %.4g %s)\n",
+          "fractures, %s, %s, %s rule%s, %.4g %s)\n",
           f.c_str(), s.name.c_str(), s.resolution,
           static_cast<int>(std::lround(s.height() / s.dx())), r.summary.particles,
           r.summary.boundary_particles, s.dx(), s.wells.size(), s.fractures.size(),
-          to_string(s.kernel), to_string(s.criterion), to_string(s.pair_rule), s.rate,
-          to_string(s.rate_unit));
+          to_string(s.kernel), to_string(s.criterion), to_string(s.pair_rule),
+          s.contact == contact_choice::none
+              ? ""
+              : (std::string(" with ") + to_string(s.contact) + " contact").c_str(),
+          s.rate, to_string(s.rate_unit));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "iksph check: %s\n", e.what());
       ++failed;

@@ -48,6 +48,140 @@ toml::table load_table(const std::optional<iksph::characteristic_load<double>>& 
   return t;
 }
 
+toml::table stamp_table(const std::optional<iksph::mode_stamp<double>>& m) {
+  toml::table t;
+  t.insert("reached", m.has_value());
+  if (m) {
+    t.insert("step", static_cast<std::int64_t>(m->step));
+    t.insert("pressure_Pa", m->pressure);
+    t.insert("time_s", m->time);
+    t.insert("particle", static_cast<std::int64_t>(m->particle));
+  }
+  return t;
+}
+
+const char* root_name(iksph::crack_root r) {
+  switch (r) {
+    case iksph::crack_root::well:
+      return "well";
+    case iksph::crack_root::hf_tip:
+      return "hf_tip";
+    case iksph::crack_root::nf_tip:
+      return "nf_tip";
+    case iksph::crack_root::nf_intersection:
+      return "nf_intersection";
+    case iksph::crack_root::nf_along:
+      return "nf_along";
+    case iksph::crack_root::other:
+      break;
+  }
+  return "other";
+}
+
+toml::table crack_table(const iksph::crack<double>& c, double dx) {
+  toml::table t{{"root", root_name(c.root)},
+                {"root_index", c.root_index},
+                {"first", stamp_table(c.first)},
+                {"length_dx", c.length / dx},
+                {"failures", static_cast<std::int64_t>(c.particles.size())},
+                {"far_side", c.far_side}};
+  if (c.root == iksph::crack_root::nf_tip) t.insert("tip", c.tip);
+  return t;
+}
+
+/// summary.json "modes": classify_modes' report (analysis/modes.hpp, docs/modes.md).
+toml::table modes_table(const run_summary& r, const scene_spec& s) {
+  const auto& m = r.modes;
+  const auto& o = r.mode_options;
+  const double dx = s.dx();
+  std::vector<const fracture_spec*> nfs;
+  for (const auto& f : s.fractures)
+    if (f.kind == fracture_kind::natural) nfs.push_back(&f);
+  toml::table options{{"min_crack_length_dx", o.min_crack_length},
+                      {"link_radius_dx", o.link_radius},
+                      {"root_radius_dx", o.root_radius},
+                      {"touch_radius_dx", o.touch_radius},
+                      {"crossing_cone_rad", o.crossing_cone},
+                      {"branch_ring_dx", o.branch_ring},
+                      {"aperture_threshold_dx", o.aperture_threshold},
+                      {"slip_threshold_dx", o.slip_threshold},
+                      {"balance_steps", static_cast<std::int64_t>(o.balance_steps)},
+                      {"runaway_rate_per_MPa", o.runaway_window > 0 ? o.runaway_rate : 0.0},
+                      {"runaway_window", static_cast<std::int64_t>(o.runaway_window)}};
+  toml::array cracks;
+  for (const auto& c : m.cracks) cracks.push_back(crack_table(c, dx));
+  toml::array hydraulic;
+  for (const auto& h : m.hydraulic)
+    hydraulic.push_back(toml::table{{"initiation", stamp_table(h.initiation)},
+                                    {"arms", static_cast<std::int64_t>(h.arms)},
+                                    {"branching", h.arms >= 2}});
+  toml::array natural;
+  for (std::size_t k = 0; k < m.natural.size(); ++k) {
+    const auto& nf = m.natural[k];
+    toml::table t{{"reached", stamp_table(nf.reached)},
+                  {"initiation", stamp_table(nf.initiation)},
+                  {"crossed", stamp_table(nf.crossed)},
+                  {"arrested", nf.arrested}};
+    if (k < nfs.size()) {
+      t.insert("model", to_string(nfs[k]->model));
+      if (nfs[k]->model == nf_model_choice::weak_plane) {
+        t.insert("cohesion_Pa", nfs[k]->cohesion);
+        t.insert("tensile_strength_Pa", nfs[k]->tensile_strength);
+      }
+      if (s.contact != contact_choice::none) t.insert("friction", nfs[k]->friction);
+    }
+    if (nf.dilated) t.insert("dilated", *nf.dilated);
+    if (nf.slipped) t.insert("slipped", *nf.slipped);
+    if (k < r.faces.size()) {
+      const auto& f = r.faces[k];
+      t.insert("aperture_m", f.aperture);
+      t.insert("slip_m", f.slip);
+      t.insert("face_particles", toml::array{static_cast<std::int64_t>(f.n_plus),
+                                             static_cast<std::int64_t>(f.n_minus)});
+    }
+    if (nf.intersection)
+      t.insert("intersection_m", toml::array{(*nf.intersection)[0], (*nf.intersection)[1]});
+    toml::array tips;
+    for (const auto& a : nf.activated_tips) {
+      toml::table at = stamp_table(a.at);
+      at.erase("reached");
+      at.insert("tip", a.tip);
+      at.insert("end", a.tip == 0 ? "a" : "b");
+      tips.push_back(std::move(at));
+    }
+    t.insert("activated_tips", std::move(tips));
+    toml::array offsets;
+    for (const auto ci : nf.offset_cracks)
+      if (ci < m.cracks.size()) offsets.push_back(crack_table(m.cracks[ci], dx));
+    t.insert("offset_cracks", std::move(offsets));
+    t.insert("tip_arms", toml::array{static_cast<std::int64_t>(nf.tip_arms[0]),
+                                     static_cast<std::int64_t>(nf.tip_arms[1])});
+    t.insert("branches", static_cast<std::int64_t>(nf.branches));
+    natural.push_back(std::move(t));
+  }
+  const auto sm = iksph::summarise_modes(m);
+  toml::table flags{{"hf_initiation", load_table(sm.hf_initiation)},
+                    {"approaching", load_table(sm.approaching)},
+                    {"nf_initiation", load_table(sm.nf_initiation)},
+                    {"dilation", sm.dilation},
+                    {"activation", sm.activation},
+                    {"offset", sm.offset},
+                    {"crossing", sm.crossing},
+                    {"arrest", sm.arrest},
+                    {"branching", sm.branching}};
+  toml::table runaway = stamp_table(m.runaway);
+  runaway.insert("checked", o.runaway_window > 0);
+  return toml::table{{"options", std::move(options)},
+                     {"hf_initiation", stamp_table(m.hf_initiation)},
+                     {"runaway", std::move(runaway)},
+                     {"balance_failures", static_cast<std::int64_t>(m.balance_failures)},
+                     {"new_failures", static_cast<std::int64_t>(m.new_failures)},
+                     {"cracks", std::move(cracks)},
+                     {"hydraulic", std::move(hydraulic)},
+                     {"natural", std::move(natural)},
+                     {"summary", std::move(flags)}};
+}
+
 }  // namespace
 
 double max_principal(double sxx, double sxy, double syy, double szz) {
@@ -162,6 +296,7 @@ void run_writer::write_summary(const run_summary& r) const {
       {"smoothing_h_over_dx", s.smoothing},
       {"criterion", to_string(s.criterion)},
       {"pair_rule", to_string(s.pair_rule)},
+      {"contact", to_string(s.contact)},
       {"shield_radius_h", s.shield_radius},
       {"eos", "mie_grueneisen"},
       {"viscosity_alpha", s.viscosity_alpha},
@@ -196,7 +331,11 @@ void run_writer::write_summary(const run_summary& r) const {
                    {"cpu_time_s", r.cpu_seconds},
                    {"ns_per_particle_step", ps > 0 ? 1e9 * r.seconds / ps : 0.0},
                    {"characteristic_loads", std::move(loads)},
-                   {"interaction_modes", std::move(modes)}};
+                   {"interaction_modes", std::move(modes)},
+                   {"modes", modes_table(r, s)}};
+  if (s.contact != contact_choice::none)
+    root["configuration"].as_table()->insert("residual_friction_angle_deg",
+                                             s.residual_friction_angle_deg);
   std::ostringstream out;
   out << toml::json_formatter{root} << '\n';
   iksph::io::write_file_atomic(dir_ / files::summary, out.str());

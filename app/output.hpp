@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "iksph/analysis/characteristic_loads.hpp"
+#include "iksph/analysis/modes.hpp"
 #include "iksph/base/state.hpp"
 
 #include "scene.hpp"
@@ -37,15 +38,21 @@ struct history_row {
 
 using event_type = iksph::fracture_event<double, 2>;
 using report_type = iksph::interaction_report<double>;
+using mode_report_type = iksph::mode_report<double>;
 
 /// What the run summary (summary.json and the closing line) reports.
 struct run_summary {
   std::size_t particles = 0, boundary_particles = 0, steps = 0, events = 0;
   double seconds = 0, simulated_time = 0, final_pressure = 0;
-  int threads = 1;         ///< OpenMP threads of the run
-  double cpu_seconds = 0;  ///< processor time of the run, all threads
-  std::string stop_reason;
-  report_type report;
+  int threads = 1;          ///< OpenMP threads of the run
+  double cpu_seconds = 0;   ///< processor time of the run, all threads
+  std::string stop_reason;  ///< max_steps, nf_initiation, runaway or diverged
+  report_type report;       ///< analyse_interaction (summary.json "interaction_modes")
+  /// classify_modes at the end of the run (summary.json "modes"), with its thresholds and the
+  /// faces of each natural fracture (measure_nf_faces) it read dilation and slip from.
+  mode_report_type modes;
+  iksph::mode_options<double> mode_options;
+  std::vector<iksph::nf_face_measure<double>> faces;
 };
 
 /// The names of the files a run writes into its results folder.

@@ -19,10 +19,12 @@
 
 #include "iksph/analysis/characteristic_loads.hpp"
 #include "iksph/base/material.hpp"
+#include "iksph/contact/concept.hpp"
 #include "iksph/core/stepper.hpp"
 #include "iksph/io/csv.hpp"
 #include "iksph/scene/hfnf_model.hpp"
 
+#include "analysis.hpp"
 #include "config.hpp"
 #include "output.hpp"
 #include "scene.hpp"
@@ -139,6 +141,10 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
                       : iksph::loading_schedule<>::unit::pascal_per_second;
   sch.initial_pressure = sc.initial_pressure;
   sch.max_pressure = sc.max_pressure;
+  if constexpr (iksph::contact_t<Config>::enabled) {  // [method] contact (configurations.hpp)
+    pol.contact = Config::pair_rule_entry::make_contact(sc);
+    iksph::scene::assign_contact_planes(pol.contact, model, nf_properties_of(sc));
+  }
   typename st::options_type so;
   so.skin_factor = sc.skin;
   so.discrimination_factor = sc.discrimination_radius;
@@ -160,6 +166,8 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   std::vector<history_row> history{detail::make_history(s)};
   if (sc.vtu) writer.write_frame(detail::make_frame(s));
   std::size_t last_frame = 0, analysed_events = 0, stop_at = sc.max_steps;
+  const mode_context modes{x0, marks, net, dx, mode_options_of(sc)};  // analysis.hpp
+  std::size_t runaway_events = 0;  // the event count at the last runaway check
   std::string reason = "max_steps";
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
@@ -192,6 +200,15 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
         reason = "nf_initiation";
       }
     }
+    // [analysis] runaway_rate > 0: stop when the damage runs away from the pressure, checked at
+    // the history cadence (classify_modes reads the whole log).
+    if (sc.runaway_rate > 0 && n % sc.history_every == 0 && s.events().size() != runaway_events) {
+      runaway_events = s.events().size();
+      if (classify(modes, s.events()).runaway) {
+        reason = "runaway";
+        break;
+      }
+    }
     bar.update(n, s.water_pressure(), s.events().size());
   }
   bar.finish(s.step_count(), s.water_pressure(), s.events().size());
@@ -208,6 +225,7 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   sum.threads = omp_get_max_threads();
 #endif
   sum.report = iksph::analyse_interaction(s.events(), marks, net, x0, dx);
+  classify_final(modes, s.events(), s.particles().x, sum);  // summary.json "modes"
   if (history.back().step != sum.steps) history.push_back(detail::make_history(s));
   const particle_frame last = detail::make_frame(s);
   if (sc.vtu && last_frame != sum.steps) writer.write_frame(last);

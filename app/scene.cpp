@@ -330,6 +330,10 @@ std::string criterion_length_warning(const scene_spec& s) {
 const char* to_string(kernel_choice k) { return kernels::name(static_cast<std::size_t>(k)); }
 const char* to_string(criterion_choice c) { return criteria::name(static_cast<std::size_t>(c)); }
 const char* to_string(pair_rule_choice p) { return pair_rules::name(static_cast<std::size_t>(p)); }
+const char* to_string(contact_choice c) { return contact_names.at(static_cast<std::size_t>(c)); }
+const char* to_string(nf_model_choice m) {
+  return m == nf_model_choice::weak_plane ? "weak_plane" : "open_slot";
+}
 const char* to_string(rate_unit_choice u) {
   return u == rate_unit_choice::pascal_per_step ? "Pa/step" : "Pa/s";
 }
@@ -396,13 +400,15 @@ scene_spec read_scene(const std::filesystem::path& file) {
   bool ramp_given = false;
   int initial_field_line = 1;
   int boundary_stress_line = 1;
-  const std::set<std::string> top = {"scene", "domain",    "material", "method", "confining",
-                                     "wells", "fractures", "loading",  "run",    "output"};
+  int contact_line = 1;
+  const std::set<std::string> top = {"scene",     "domain",   "material",  "method",
+                                     "confining", "wells",    "fractures", "loading",
+                                     "run",       "analysis", "output"};
   for (auto&& [k, v] : root)
     if (!top.count(std::string(k.str())))
       fail(file, static_cast<int>(k.source().begin.line), std::string(k.str()), "unknown key",
-           "the tables scene, domain, material, method, confining, loading, run, output and the "
-           "arrays of tables wells, fractures");
+           "the tables scene, domain, material, method, confining, loading, run, analysis, "
+           "output and the arrays of tables wells, fractures");
 
   {  // [scene]
     const toml::table* t = sub_table(file, root, "scene", false, "a table [scene]");
@@ -456,7 +462,42 @@ scene_spec read_scene(const std::filesystem::path& file) {
     table_reader r(file, t, "method", table_line(t));
     s.kernel = r.entry<kernel_choice, kernels>("kernel");
     s.criterion = r.entry<criterion_choice, criteria>("criterion");
-    s.pair_rule = r.entry<pair_rule_choice, pair_rules>("pair_rule");
+    // pair_rule and contact select one entry of the pair-rule axis together (interaction_of).
+    const std::string rule =
+        r.choice("pair_rule", pair_rules::distinct_names(), std::string(pair_rules::name(0)));
+    s.contact =
+        r.choice("contact", std::vector<std::string>(contact_names.begin(), contact_names.end()),
+                 std::string(contact_names[0])) == contact_names[1]
+            ? contact_choice::coulomb
+            : contact_choice::none;
+    contact_line = t && t->get("contact") ? line_of(*t->get("contact")) : r.line();
+    if (const auto e = interaction_of(rule, s.contact)) {
+      s.pair_rule = *e;
+    } else {
+      std::string allowed;
+      for (std::size_t c = 0; c < contact_names.size(); ++c) {
+        std::string rules;
+        for (const auto& n : pair_rules::distinct_names())
+          if (interaction_of(n, contact_choice(c)))
+            rules += (rules.empty() ? "\"" : "\", \"") + n + "\"";
+        if (rules.empty()) continue;
+        allowed += (allowed.empty() ? "" : "; ") + std::string("contact = \"") + contact_names[c] +
+                   "\" with pair_rule = " + rules;
+      }
+      fail(file, contact_line, "method.contact",
+           "contact = \"" + std::string(to_string(s.contact)) +
+               "\" cannot be combined with method.pair_rule = \"" + rule +
+               "\" (a shielding pair rule cuts the pairs across failed particles that the "
+               "contact loads)",
+           allowed);
+    }
+    const bool phi_given = t && t->contains("residual_friction_angle");
+    s.residual_friction_angle_deg = r.number("residual_friction_angle", closed(0, 89, "deg"), 30.0);
+    if (phi_given && s.contact == contact_choice::none)
+      fail(file, line_of(*t->get("residual_friction_angle")), "method.residual_friction_angle",
+           "the friction of cracks grown in the run needs a contact model, but method.contact = "
+           "\"none\"",
+           "a number in [0, 89] deg with method.contact = \"coulomb\"");
     s.criterion_length =
         r.number("criterion_length", non_negative("m (0 = local, the paper)", 10), 0.0);
     s.criterion_at_wall = r.choice("criterion_at", {"particle", "wall"}, "particle") == "wall";
@@ -591,6 +632,39 @@ scene_spec read_scene(const std::filesystem::path& file) {
       if (std::hypot(f.to[0] - f.from[0], f.to[1] - f.from[1]) <= 0)
         fail(file, r.line(), r.field("to"), "the fracture has zero length",
              "two distinct end points");
+      // A natural fracture's model (scene::natural_fracture_properties).
+      auto key_line = [&](const char* key) {
+        return fs[k]->get(key) ? line_of(*fs[k]->get(key)) : r.line();
+      };
+      if (f.kind == fracture_kind::hydraulic) {
+        for (const char* key : {"model", "cohesion", "friction", "tensile_strength"})
+          if (fs[k]->contains(key))
+            fail(file, key_line(key), r.field(key),
+                 "a hydraulic fracture holds water: it has no natural-fracture model",
+                 "model, cohesion, friction and tensile_strength only with kind = \"natural\"");
+      } else {
+        f.model = r.choice("model", {"open_slot", "weak_plane"}, "open_slot") == "weak_plane"
+                      ? nf_model_choice::weak_plane
+                      : nf_model_choice::open_slot;
+        if (f.model == nf_model_choice::weak_plane && s.contact != contact_choice::coulomb)
+          fail(file, key_line("model"), r.field("model"),
+               "\"weak_plane\" (intact rock with a weak plane) needs a contact model, but "
+               "method.contact = \"none\"",
+               "\"open_slot\", or \"weak_plane\" with method.contact = \"coulomb\"");
+        f.cohesion = r.number("cohesion", non_negative("Pa", 1e11), 0.0);
+        f.friction = r.number("friction", non_negative("(coefficient)", 10), 0.6);
+        f.tensile_strength = r.number("tensile_strength", non_negative("Pa", 1e11), 0.0);
+        for (const char* key : {"cohesion", "tensile_strength"})
+          if (fs[k]->contains(key) && f.model != nf_model_choice::weak_plane)
+            fail(file, key_line(key), r.field(key),
+                 "an open slot has no strength (its particles fail at set-up)",
+                 std::string(key) + " only with model = \"weak_plane\"");
+        if (fs[k]->contains("friction") && s.contact != contact_choice::coulomb)
+          fail(file, key_line("friction"), r.field("friction"),
+               "without contact (method.contact = \"none\") the open slot is stress free and "
+               "carries no friction",
+               "friction with method.contact = \"coulomb\"");
+      }
       r.finish();
       s.fractures.push_back(f);
     }
@@ -623,6 +697,14 @@ scene_spec read_scene(const std::filesystem::path& file) {
     s.stop_at_nf_initiation = r.boolean("stop_at_nf_initiation", true);
     s.steps_after_nf_initiation = static_cast<std::size_t>(
         r.integer("steps_after_nf_initiation", 0, 100000000, "steps", 200));
+    r.finish();
+  }
+  {  // [analysis]
+    const toml::table* t = sub_table(file, root, "analysis", false, "a table [analysis]");
+    table_reader r(file, t, "analysis", table_line(t));
+    s.min_crack_length = r.number("min_crack_length", closed(0, 1000, "dx"), 5.0);
+    s.runaway_rate =
+        r.number("runaway_rate", non_negative("new failures per MPa (0: off)", 1e9), 0.0);
     r.finish();
   }
   {  // [output]

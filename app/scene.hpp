@@ -24,6 +24,13 @@ class scene_error : public std::runtime_error {
 enum class kernel_choice : std::size_t {};
 enum class criterion_choice : std::size_t {};
 enum class pair_rule_choice : std::size_t {};
+/// [method] contact: what failed particles carry. none: the paper's stress-free frozen ghosts;
+/// coulomb: iksph::coulomb_contact<2> (no tension, Coulomb friction on the crack plane;
+/// docs/contact.md). With pair_rule it selects the entry of the pair-rule axis
+/// (configurations.hpp, interaction_of), which decides the pairs the app is built with.
+enum class contact_choice : std::size_t { none = 0, coulomb = 1 };
+/// [[fractures]] model of a natural fracture (iksph::scene::natural_fracture_model).
+enum class nf_model_choice { open_slot, weak_plane };
 /// Unit of the loading rate.
 enum class rate_unit_choice { pascal_per_step, pascal_per_second };
 /// Kind of a fracture: hydraulic ones hold water at set-up, natural ones are dry.
@@ -51,7 +58,12 @@ struct well_spec {
 struct fracture_spec {
   fracture_kind kind = fracture_kind::natural;
   point from{}, to{};
-  int line = 0;  ///< line of the [[fractures]] entry in the scene file
+  // Natural fractures only (scene::natural_fracture_properties; defaults the paper's open slot).
+  nf_model_choice model = nf_model_choice::open_slot;
+  double cohesion = 0;          ///< c_NF, Pa (weak plane)
+  double friction = 0.6;        ///< mu_NF (a crack's with contact, or the weak plane's)
+  double tensile_strength = 0;  ///< T_NF, Pa (weak plane)
+  int line = 0;                 ///< line of the [[fractures]] entry in the scene file
 };
 
 /// One scene, in SI units, after validation (all defaults filled in). Step counts and the
@@ -76,7 +88,10 @@ struct scene_spec {
   // [method]
   kernel_choice kernel{};        ///< default: cubic_spline
   criterion_choice criterion{};  ///< default: mohr_coulomb
-  pair_rule_choice pair_rule{};  ///< default: paper
+  /// The entry of the pair-rule axis: [method] pair_rule together with contact.
+  pair_rule_choice pair_rule{};                   ///< default: paper, no contact
+  contact_choice contact = contact_choice::none;  ///< [method] contact (pair_rule's entry has it)
+  double residual_friction_angle_deg = 30;        ///< phi_r of cracks grown with contact, deg
   /// l_c, m: the criterion on the stress averaged over l_c (fracture/regularised.hpp); 0 =
   /// local (the paper). Physical: not rescaled by apply_resolution.
   double criterion_length = 0;
@@ -118,6 +133,11 @@ struct scene_spec {
   std::size_t max_steps = 0;
   bool stop_at_nf_initiation = true;
   std::size_t steps_after_nf_initiation = 200;
+  // [analysis] (iksph::mode_options of classify_modes; summary.json "modes")
+  double min_crack_length = 5;  ///< dx
+  /// Runaway: new failures per MPa of pressure rise above which the run stops ("runaway"),
+  /// checked every history_every steps; 0: off (no check, no runaway in the modes).
+  double runaway_rate = 0;
   // [output]
   std::string directory;  ///< empty: results/<name>
   std::size_t vtu_every = 0;
@@ -159,6 +179,8 @@ std::string criterion_length_warning(const scene_spec& s);
 const char* to_string(kernel_choice k);
 const char* to_string(criterion_choice c);
 const char* to_string(pair_rule_choice p);
+const char* to_string(contact_choice c);
+const char* to_string(nf_model_choice m);
 const char* to_string(rate_unit_choice u);
 const char* to_string(fracture_kind k);
 const char* to_string(well_layout_choice l);

@@ -6,6 +6,9 @@
 #   app/resolution_scaling   --resolution rescales the Pa/step rate (B2 at 100: 600 Pa/step);
 #   app/run_quick            runs scenes/examples/quick.toml into the build folder;
 #   app/run_options          runs scenes/examples/options.toml (the non-default configurations);
+#   app/run_contact_weak_plane, app/modes_contact_weak_plane, app/run_contact_runaway,
+#   app/modes_contact_runaway  contact = "coulomb" with a weak-plane NF; summary.json's "modes"
+#                            (check_modes.py); the runaway stop;
 #   app/vtk_reader           reads its PVD/VTU with VTK's own XML reader (python3-vtk9);
 #   app/plot                 scripts/plot_run.py draws its pictures (python3-matplotlib);
 #   app/breakdown_rings_8, app/breakdown_rings_16 (label "slow"; 8: at the first ring vs P_b(r1),
@@ -152,6 +155,34 @@ if(_py_mpl)
   set_tests_properties(app/plot PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_quick)
 else()
   message(STATUS "iksph app tests: app/plot skipped (no python3 with matplotlib and numpy)")
+endif()
+
+# --- Contact and the modes object (issue #16 items 2, 3) ----------------------------------------
+# A 40 x 40 run with contact = "coulomb", one weak-plane and one open-slot NF (configuration
+# paper x coulomb, not built with IKSPH_APP_ALL_CONFIGURATIONS=OFF); check_modes.py reads the
+# "modes" object of its summary.json (standard library only). contact_runaway.toml: the same with
+# [analysis] runaway_rate set so low that the first 20 new failures are a runaway: the run stops
+# with stop_reason "runaway".
+iksph_app_find_python(_py_json json)
+if(IKSPH_APP_ALL_CONFIGURATIONS AND _py_json)
+  foreach(_case "contact_weak_plane;max_steps" "contact_runaway;runaway")
+    list(GET _case 0 _name)
+    list(GET _case 1 _stop)
+    set(_dir "${CMAKE_CURRENT_BINARY_DIR}/${_name}")
+    add_test(NAME app/run_${_name}
+      COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
+              $<TARGET_FILE:iksph_app> run "${CMAKE_CURRENT_SOURCE_DIR}/${_name}.toml" --quiet
+              --output "${_dir}")
+    set_tests_properties(app/run_${_name} PROPERTIES LABELS app
+      FIXTURES_SETUP iksph_app_${_name} PASS_REGULAR_EXPRESSION "stop: ${_stop};")
+    add_test(NAME app/modes_${_name}
+      COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_modes.py" "${_dir}" ${_stop})
+    set_tests_properties(app/modes_${_name} PROPERTIES LABELS app
+      FIXTURES_REQUIRED iksph_app_${_name})
+  endforeach()
+else()
+  message(STATUS "iksph app tests: app/run_contact_* skipped (needs python3 and "
+                 "IKSPH_APP_ALL_CONFIGURATIONS=ON)")
 endif()
 
 # --- Breakdown of a ring well through the app, a/dx = 8 and 16 (issue #15 item 3) -------------
