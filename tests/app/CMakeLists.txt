@@ -40,7 +40,8 @@ file(GLOB_RECURSE _scenes CONFIGURE_DEPENDS RELATIVE "${_root}/scenes" "${_root}
 list(SORT _scenes)
 foreach(_scene IN LISTS _scenes)
   string(REGEX REPLACE "\\.toml$" "" _name "${_scene}")
-  if(_name STREQUAL "examples/options" AND NOT IKSPH_APP_ALL_CONFIGURATIONS)
+  if((_name STREQUAL "examples/options" OR _name STREQUAL "studies/B2_hydrofrac")
+     AND NOT IKSPH_APP_ALL_CONFIGURATIONS)
     continue()  # needs the configurations that IKSPH_APP_ALL_CONFIGURATIONS=OFF leaves out
   endif()
   add_test(NAME app/check/${_name} COMMAND iksph_app check "${_root}/scenes/${_scene}")
