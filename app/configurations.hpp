@@ -156,14 +156,15 @@ struct moving {
   using contact_type = iksph::no_contact<2>;
   static type make(const scene_spec& s) { return type(s.shield_radius); }
 };
-/// pair_rule = "paper" with contact = "coulomb" (presets::hydrofrac's pair): failed particles
-/// keep their mass and carry Coulomb contact (contact/coulomb.hpp, docs/contact.md).
-struct paper_coulomb {
-  static constexpr std::string_view name = "paper";
+/// pair_rule = "moving" with contact = "coulomb" (presets::hydrofrac's pair): closed failed
+/// particles move and carry Coulomb contact, open ones are the moving-ghost rule's ghosts
+/// (contact/coulomb.hpp, docs/contact.md).
+struct moving_coulomb {
+  static constexpr std::string_view name = "moving";
   static constexpr contact_choice contact = contact_choice::coulomb;
-  using type = iksph::paper_pair_rule<>;
+  using type = iksph::extrapolated_pair_rule<double, true>;
   using contact_type = iksph::coulomb_contact<2>;
-  static type make(const scene_spec&) { return type{}; }
+  static type make(const scene_spec& s) { return type(s.shield_radius); }
   static contact_type make_contact(const scene_spec& s) {
     return contact_type(s.residual_friction_angle_deg);
   }
@@ -174,7 +175,7 @@ struct paper_coulomb {
 // The axes (app/CMakeLists.txt reads these three lines to count the configurations).
 using kernels = axis<table::cubic_spline, table::wendland_c2>;
 using criteria = axis<table::mohr_coulomb, table::rankine>;
-using pair_rules = axis<table::paper, table::shielded, table::moving, table::paper_coulomb>;
+using pair_rules = axis<table::paper, table::shielded, table::moving, table::moving_coulomb>;
 
 /// The scene's contact names ([method] contact), indexed by contact_choice.
 inline constexpr std::array<const char*, 2> contact_names{"none", "coulomb"};

@@ -479,7 +479,7 @@ scene_spec read_scene(const std::filesystem::path& file) {
         std::string rules;
         for (const auto& n : pair_rules::distinct_names())
           if (interaction_of(n, contact_choice(c)))
-            rules += (rules.empty() ? "\"" : "\", \"") + n + "\"";
+            rules += (rules.empty() ? "" : ", ") + ("\"" + n + "\"");
         if (rules.empty()) continue;
         allowed += (allowed.empty() ? "" : "; ") + std::string("contact = \"") + contact_names[c] +
                    "\" with pair_rule = " + rules;
@@ -487,8 +487,8 @@ scene_spec read_scene(const std::filesystem::path& file) {
       fail(file, contact_line, "method.contact",
            "contact = \"" + std::string(to_string(s.contact)) +
                "\" cannot be combined with method.pair_rule = \"" + rule +
-               "\" (a shielding pair rule cuts the pairs across failed particles that the "
-               "contact loads)",
+               "\" (contact makes open cracks the moving-ghost rule's ghosts: "
+               "presets::hydrofrac, docs/contact.md)",
            allowed);
     }
     const bool phi_given = t && t->contains("residual_friction_angle");

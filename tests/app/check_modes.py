@@ -35,7 +35,7 @@ def main():
     if s.get("stop_reason") != stop:
         fail(f"stop_reason {s.get('stop_reason')!r}, expected {stop!r}")
     cfg = s["configuration"]
-    if cfg.get("contact") != "coulomb" or cfg.get("pair_rule") != "paper":
+    if cfg.get("contact") != "coulomb" or cfg.get("pair_rule") != "moving":
         fail(f"configuration: contact {cfg.get('contact')!r}, pair_rule {cfg.get('pair_rule')!r}")
     if not isinstance(cfg.get("residual_friction_angle_deg"), (int, float)):
         fail("configuration: no residual_friction_angle_deg")
