@@ -4,6 +4,7 @@
 // opening and slip of a natural fracture reached by water.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <utility>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "iksph/base/material.hpp"
 #include "iksph/contact/coulomb.hpp"
 #include "iksph/core/stepper.hpp"
+#include "iksph/drive/checkpoint.hpp"
 #include "iksph/presets/hydrofrac.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/contact_planes.hpp"
@@ -386,4 +388,35 @@ TEST_CASE("the A1 and A2 balances keep the well intact with contact",
         sy / 1e6, failures(o.s), failures(c.s));
     CHECK(failures(c.s) == 0);
   }
+}
+
+TEST_CASE("a checkpoint of a run with contact restores it bit for bit", "[validation][contact]") {
+  // The reopening slit, stopped while its particles open (the contact's planes, open flags and
+  // face partners are run-time state), saved, restored into a fresh stepper, run on.
+  plate_spec sp = closed_slit(true);
+  sp.cells = 40;
+  sp.cohesion = 1e10, sp.tensile = 1e10;
+  sp.balance_steps = 10, sp.initial_pressure = 19.5e6, sp.rate = 2000;
+  auto a = make_plate<with_contact>(sp);
+  a.s.run(600);  // p = 20.7 MPa: open
+  std::size_t open = 0;
+  for (std::size_t i = 0; i < a.s.particles().n_real; ++i)
+    open += a.s.particles().state[i] != 0 && a.s.policy().contact.is_open(i);
+  REQUIRE(open > 0);
+  const auto path = std::filesystem::temp_directory_path() / "iksph_test_contact.ckpt";
+  iksph::write_checkpoint(a.s, path);
+  auto b = make_plate<with_contact>(sp);
+  iksph::read_checkpoint(b.s, path);
+  std::filesystem::remove(path);
+  a.s.run(300);
+  b.s.run(300);
+  const auto& pa = a.s.particles();
+  const auto& pb = b.s.particles();
+  bool same =
+      pa.x == pb.x && pa.v == pb.v && pa.tau == pb.tau && pa.p == pb.p && pa.state == pb.state;
+  for (std::size_t i = 0; i < pa.n_real; ++i)
+    same = same && a.s.policy().contact.is_open(i) == b.s.policy().contact.is_open(i);
+  std::printf("contact checkpoint: %zu open particles at the save; continued 300 steps: %s\n", open,
+              same ? "identical" : "DIFFERENT");
+  CHECK(same);
 }

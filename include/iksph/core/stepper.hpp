@@ -117,8 +117,6 @@ class stepper {
               "stepper: particle " + std::to_string(i) +
               " is failed at set-up but Config::contact has no plane for it (a crack: "
               "set_crack_plane; a well's water: set_cavity; contact/coulomb.hpp)");
-    }
-    if constexpr (engine_type::has_contact) {
       // Set-up failed particles: open (a ghost, cleared below) or closed (the contact law).
       e.opening.assign(nr, 0);
       e.partner_plus.assign(nr, -1), e.partner_minus.assign(nr, -1);
