@@ -14,6 +14,7 @@
 #include "iksph/base/hooks.hpp"
 #include "iksph/base/openmp.hpp"
 #include "iksph/base/state.hpp"
+#include "iksph/core/contact_pass.hpp"
 #include "iksph/core/engine.hpp"
 #include "iksph/core/passes.hpp"
 
@@ -123,11 +124,11 @@ class stepper {
       e.separation.assign(nr, 0);
       e.widened.assign(nr, 0);
       for (std::size_t i = 0; i < nr; ++i)
-        if (!e.intact(i) && !contact_opens(i)) contact_return(i);
+        if (!e.intact(i) && !detail::contact_opens(e, i)) detail::contact_return(e, i);
       for (std::size_t i = 0; i < nr; ++i)  // after: partners are the closed or intact ones
-        if (!e.intact(i) && contact_opens(i)) e.pol.contact.set_open(i, true);
+        if (!e.intact(i) && detail::contact_opens(e, i)) e.pol.contact.set_open(i, true);
       for (std::size_t i = 0; i < nr; ++i)
-        if (e.frozen(i)) find_partners(i);
+        if (e.frozen(i)) detail::contact_find_partners(e, i);
     }
     if constexpr (engine_type::has_states) {
       for (std::size_t i = 0; i < nr; ++i)
@@ -220,20 +221,20 @@ class stepper {
     }
     bool changed = false;
     if constexpr (engine_type::has_contact) {
-      changed = contact_transitions();
+      changed = detail::contact_transitions(e);
       // Weak planes first (they fail at lower stress than the rock), then the rock.
       changed |= e.tracker.check_planes(
           e.ps, e.nl, e.pol.contact, e.pol.discrimination, flood_radius(), e.step + 1, e.t,
           water_pressure(),
           [&e](index_type j) { return e.pol.fluid_loading.pressure_at(j, e.ps.x[j]); });
-      if (!e.tracker.fresh().empty()) contact_failed();
+      if (!e.tracker.fresh().empty()) detail::contact_failed(e);
     }
     if constexpr (fracture_type::enabled) {
       if (e.tracker.check_failures(e.ps, e.nl, e.pol.fracture, e.pol.discrimination, flood_radius(),
                                    e.step + 1, e.t, water_pressure(), e.pol.kernel.support(),
                                    e.spacing)) {
         changed = true;
-        if constexpr (engine_type::has_contact) contact_failed();
+        if constexpr (engine_type::has_contact) detail::contact_failed(e);
       }
     }
     if (changed) states_changed();
@@ -447,131 +448,10 @@ class stepper {
     if constexpr (engine_type::has_contact) {
       if (failed) {
         e.ps.p[i] += p_trial_base;
-        if (contact_opens(i))
+        if (detail::contact_opens(e, i))
           e.opening[i] = 1;  // contact_transitions opens it (serially)
         else
-          contact_return(i);
-      }
-    }
-  }
-
-  /// The pore pressure of failed particle i: the water pressure of a water particle, else 0.
-  [[nodiscard]] scalar_type pore_pressure(std::size_t i) const {
-    const auto& ps = e_.ps;
-    return ps.state[i] == static_cast<std::uint8_t>(particle_state::water)
-               ? scalar_type(e_.pol.fluid_loading.pressure_at(static_cast<index_type>(i), ps.x[i]))
-               : scalar_type(0);
-  }
-
-  /// Whether closed failed particle i opens at its current (trial) stress.
-  [[nodiscard]] bool contact_opens(std::size_t i) const {
-    const auto& ps = e_.ps;
-    scalar_type zz = 0;
-    if constexpr (dimension == 2) zz = ps.tau_zz[i] - ps.p[i];
-    return e_.pol.contact.opens(i, ps.stress(i), zz, pore_pressure(i));
-  }
-
-  /// The face partners of open particle i: the nearest intact real neighbour on each side along
-  /// its crack normal n (within 60 deg of +-n), and their separation along n.
-  void find_partners(std::size_t i) {
-    auto& e = e_;
-    const vector_type n = e.pol.contact.normal(i);
-    std::int64_t best[2] = {-1, -1};
-    scalar_type d2[2] = {e.support2, e.support2};
-    for (const index_type j : e.nl(static_cast<index_type>(i))) {
-      if (j >= e.ps.n_real || !e.intact(j)) continue;
-      const vector_type d = e.ps.x[j] - e.ps.x[i];
-      const scalar_type r2 = d.squaredNorm(), dn = d.dot(n);
-      if (dn * dn < scalar_type(0.25) * r2) continue;  // outside the cones around +-n
-      const int side = dn > 0 ? 0 : 1;
-      if (r2 < d2[side]) d2[side] = r2, best[side] = static_cast<std::int64_t>(j);
-    }
-    e.partner_plus[i] = best[0], e.partner_minus[i] = best[1];
-    e.widened[i] = 0;
-    e.separation[i] = best[0] >= 0 && best[1] >= 0
-                          ? n.dot(e.ps.x[std::size_t(best[0])] - e.ps.x[std::size_t(best[1])])
-                          : scalar_type(0);
-  }
-
-  /// How far an open crack's faces must first separate (along n, past their separation at
-  /// opening) before it may close, in units of dx: a margin over the faces' oscillation right
-  /// after opening, which would otherwise close and reopen the crack step after step.
-  static constexpr scalar_type widening = scalar_type(0.01);
-
-  /// Whether open particle i closes: it may, it has both partners, they have separated by
-  /// `widening` dx since it opened (recorded here), and they are now closer along n than at
-  /// opening.
-  [[nodiscard]] bool contact_closes(std::size_t i) {
-    auto& e = e_;
-    const std::int64_t a = e.partner_plus[i], b = e.partner_minus[i];
-    if (a < 0 || b < 0 || !e.pol.contact.can_close(i)) return false;
-    const vector_type n = e.pol.contact.normal(i);
-    const scalar_type sep = n.dot(e.ps.x[std::size_t(a)] - e.ps.x[std::size_t(b)]);
-    if (sep > e.separation[i] + widening * e.spacing) e.widened[i] = 1;
-    return e.widened[i] && sep < e.separation[i];
-  }
-
-  /// Open and close failed particles (contact): those whose trial opened them this step become
-  /// ghosts (stress free, at rest); open ones whose faces came back (closer than at opening)
-  /// close, with their moving neighbours' mean velocity and zero effective stress. Returns true
-  /// when any changed.
-  bool contact_transitions() {
-    auto& e = e_;
-    bool any = false;
-    for (std::size_t i = 0; i < e.ps.n_real; ++i) {
-      if (e.intact(i)) continue;
-      if (e.opening[i]) {
-        e.opening[i] = 0;
-        engine_type::tracker_type::clear_failed(e.ps, i);
-        e.pol.contact.set_open(i, true);
-        find_partners(i);
-        any = true;
-      } else if (e.pol.contact.is_open(i) && contact_closes(i)) {
-        vector_type v = vector_type::Zero();
-        std::size_t count = 0;
-        for (const index_type j : e.nl(static_cast<index_type>(i)))
-          if (j < e.ps.n_real && !e.frozen(j)) v += e.ps.v[j], ++count;
-        e.ps.v[i] = count ? vector_type(v / scalar_type(count)) : v;
-        // Zero effective stress: the water pressure of a water particle, nothing of a dry one.
-        e.ps.p[i] = pore_pressure(i);
-        e.ps.tau[i].setZero();
-        if constexpr (dimension == 2) e.ps.tau_zz[i] = 0;
-        e.pol.contact.set_open(i, false);
-        any = true;
-      }
-    }
-    return any;
-  }
-
-  /// The contact model's return map on failed particle i (water: with its water pressure).
-  void contact_return(std::size_t i) {
-    auto& e = e_;
-    auto& ps = e.ps;
-    const scalar_type pf = pore_pressure(i);
-    tensor_type s = ps.stress(i);
-    scalar_type zz = 0;
-    if constexpr (dimension == 2) zz = ps.tau_zz[i] - ps.p[i];
-    if (!e.pol.contact.return_map(i, s, zz, pf)) return;
-    const scalar_type p = -(s.trace() + zz) / 3;
-    ps.p[i] = p;
-    ps.tau[i] = s + p * tensor_type::Identity();
-    if constexpr (dimension == 2) ps.tau_zz[i] = zz + p;
-  }
-
-  /// The particles that failed in the last check get their plane and the return map.
-  void contact_failed() {
-    auto& e = e_;
-    for (const index_type k : e.tracker.fresh()) {
-      const std::size_t i = k;
-      scalar_type zz = 0;
-      if constexpr (dimension == 2) zz = e.ps.tau_zz[i] - e.ps.p[i];
-      e.pol.contact.on_failure(i, e.ps.stress(i), zz, e.tracker.mode(i));
-      if (contact_opens(i)) {
-        engine_type::tracker_type::clear_failed(e.ps, i);
-        e.pol.contact.set_open(i, true);
-        find_partners(i);
-      } else {
-        contact_return(i);
+          detail::contact_return(e, i);
       }
     }
   }
