@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/stabilisation/gray_monaghan_swift.hpp"
@@ -65,6 +66,8 @@ struct run_options {
   std::filesystem::path output;  ///< results folder
   bool quiet = false;            ///< no progress bar
   bool check_only = false;       ///< build the particles and the stepper, then stop
+  /// Continue the run in `output` from its last checkpoint (from the start when it has none).
+  bool resume = false;
 };
 
 /// What a run (or a check) produced.
@@ -72,6 +75,8 @@ struct run_outcome {
   run_summary summary;
   std::filesystem::path directory;  ///< empty for a check
   bool diverged = false;
+  /// A resumed run: the step of the checkpoint it continued from (nullopt: it started at 0).
+  std::optional<std::size_t> resumed_from;
 };
 
 /// Builds the scene through `Config` and runs it (definition in run.hpp, instantiated once per

@@ -1,20 +1,26 @@
 // iksph: run or check a TOML scene of the 2P-IKSPH library (docs/scene-format.md).
 //   iksph run scenes/paper/B2.toml --resolution 60
 //   iksph check scenes/paper/*.toml
+//   iksph resume results/B2_res60
 // Exit status: 0 success, 1 a scene (or option) error, 2 a run failure, 3 the run diverged.
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <toml++/toml.h>
 
 #include "iksph/version.hpp"
 
 #include "config.hpp"
 #include "output.hpp"
+#include "resume.hpp"
 #include "scene.hpp"
 
 namespace {
@@ -68,16 +74,18 @@ int check(const std::vector<std::string>& files, std::optional<int> resolution) 
 }
 
 int run(const std::string& file, std::optional<int> resolution, const std::string& output,
-        bool quiet) {
+        bool quiet, bool resume = false) {
+  const char* cmd = resume ? "iksph resume" : "iksph run";
   scene_spec s;
   try {
     s = load(file, resolution);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "iksph run: %s\n", e.what());
+    std::fprintf(stderr, "%s: %s\n", cmd, e.what());
     return 1;
   }
   run_options o;
   o.quiet = quiet;
+  o.resume = resume;
   if (!output.empty())
     o.output = output;
   else if (!s.directory.empty())
@@ -99,20 +107,70 @@ int run(const std::string& file, std::optional<int> resolution, const std::strin
         load_text("approaching", m.report.approaching).c_str(),
         load_text("NF initiation", m.report.nf_initiation).c_str(), m.stop_reason.c_str(),
         r.directory.string().c_str());
+    if (resume)
+      std::printf("%s: resumed %s\n", s.name.c_str(),
+                  r.resumed_from
+                      ? ("from the checkpoint at step " + std::to_string(*r.resumed_from)).c_str()
+                      : "from the start (no checkpoint yet)");
     if (r.diverged) {
-      std::fprintf(stderr,
-                   "iksph run: %s: the run diverged (non-finite kinetic energy) at step %zu\n",
-                   file.c_str(), m.steps);
+      std::fprintf(stderr, "%s: %s: the run diverged (non-finite kinetic energy) at step %zu\n",
+                   cmd, file.c_str(), m.steps);
       return 3;
     }
     return 0;
   } catch (const scene_error& e) {
-    std::fprintf(stderr, "iksph run: %s\n", e.what());
+    std::fprintf(stderr, "%s: %s\n", cmd, e.what());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "iksph run: %s: %s\n", file.c_str(), e.what());
+    std::fprintf(stderr, "%s: %s: %s\n", cmd, file.c_str(), e.what());
     return 2;
   }
+}
+
+/// Continues the run in `dir` from its last checkpoint (app/resume.hpp): the scene and resolution
+/// it was started with (resume.toml), refused when the scene file has changed since.
+int resume(const std::filesystem::path& dir, bool quiet) {
+  namespace fs = std::filesystem;
+  std::string scene_file;
+  std::optional<int> resolution;
+  try {
+    const fs::path record = dir / resume_files::record;
+    if (!fs::exists(record))
+      throw scene_error(dir.string() + ": no " + resume_files::record +
+                        " (not the results folder of an iksph run)");
+    const toml::table t = toml::parse_file(record.string());
+    const auto file = t["scene"].value<std::string>();
+    const auto res = t["resolution"].value<std::int64_t>();
+    if (!file || !res)
+      throw scene_error(record.string() +
+                        ": fields 'scene' (a path) and 'resolution' (an "
+                        "integer) are required");
+    scene_file = *file;
+    resolution = static_cast<int>(*res);
+    if (!fs::exists(dir / resume_files::current) && !fs::exists(dir / resume_files::previous) &&
+        fs::exists(dir / files::summary)) {
+      std::printf("%s: the run is complete (%s); nothing to resume\n", dir.string().c_str(),
+                  files::summary);
+      return 0;
+    }
+    const auto read = [](const fs::path& p) {
+      std::ifstream in(p, std::ios::binary);
+      if (!in) throw scene_error("cannot read '" + p.string() + "'");
+      return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    if (read(scene_file) != read(dir / "scene.toml"))
+      throw scene_error("the scene '" + scene_file + "' has changed since the run in " +
+                        dir.string() + " started (its copy: " + (dir / "scene.toml").string() +
+                        "); start a new run instead");
+  } catch (const toml::parse_error& e) {
+    std::fprintf(stderr, "iksph resume: %s: %s\n", (dir / resume_files::record).string().c_str(),
+                 std::string(e.description()).c_str());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "iksph resume: %s\n", e.what());
+    return 1;
+  }
+  return run(scene_file, resolution, dir.string(), quiet, true);
 }
 
 }  // namespace
@@ -142,10 +200,18 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--resolution,-r", check_resolution,
                         "Check at this many particles along x");
 
+  std::string resume_dir;
+  bool resume_quiet = false;
+  CLI::App* resume_cmd =
+      app.add_subcommand("resume", "Continue a run from the last checkpoint in its results folder");
+  resume_cmd->add_option("directory", resume_dir, "Results folder of the run")->required();
+  resume_cmd->add_flag("--quiet,-q", resume_quiet, "No progress bar");
+
   CLI11_PARSE(app, argc, argv);
   auto given = [](const CLI::App* cmd, int value) {
     return cmd->count("--resolution") ? std::optional<int>(value) : std::nullopt;
   };
   if (*run_cmd) return run(scene_file, given(run_cmd, resolution), output, quiet);
+  if (*resume_cmd) return resume(resume_dir, resume_quiet);
   return check(check_files, given(check_cmd, check_resolution));
 }

@@ -199,6 +199,11 @@ run_writer::run_writer(const scene_spec& scene, std::filesystem::path dir)
                              "': " + (ec ? ec.message() : "not a directory"));
 }
 
+void run_writer::restore_frames(std::vector<std::pair<double, std::string>> frames) {
+  pvd_.assign(std::move(frames));
+  if (pvd_.size()) pvd_.write(dir_ / files::pvd);  // no series without frames (vtu = false)
+}
+
 void run_writer::write_frame(const particle_frame& f) {
   const std::size_t n = f.size();
   std::vector<double> pts(3 * n);

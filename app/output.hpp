@@ -81,6 +81,11 @@ class run_writer {
   void write_loads(const report_type& r) const;
   void write_summary(const run_summary& r) const;
   [[nodiscard]] const std::filesystem::path& directory() const noexcept { return dir_; }
+  /// The PVD series written so far; `restore_frames` puts back a resumed run's and rewrites it.
+  [[nodiscard]] const std::vector<std::pair<double, std::string>>& frames() const noexcept {
+    return pvd_.entries();
+  }
+  void restore_frames(std::vector<std::pair<double, std::string>> frames);
 
  private:
   const scene_spec& scene_;

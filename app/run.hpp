@@ -8,7 +8,9 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -27,6 +29,7 @@
 #include "analysis.hpp"
 #include "config.hpp"
 #include "output.hpp"
+#include "resume.hpp"
 #include "scene.hpp"
 
 namespace iksph_app {
@@ -157,21 +160,48 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
 
   run_writer writer(sc, opt.output);
   out.directory = writer.directory();
-  {  // the scene as read, for the record
+  const auto& boundary_kirsch = model.boundary_kirsch;  // confining.boundary_stress = "kirsch"
+  // A resumed run continues from its last checkpoint (resume.hpp); without one it starts over.
+  std::optional<loop_state> resumed;
+  if (opt.resume) resumed = read_run_checkpoint(writer.directory(), s);
+  if (!resumed) {  // the scene as read, and how it was run, for the record and for a resume
     std::ifstream in(sc.file, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     iksph::io::write_file_atomic(writer.directory() / "scene.toml", text);
+    iksph::io::write_file_atomic(
+        writer.directory() / resume_files::record,
+        "# How this run was started, for `iksph resume` (docs/scene-format.md).\nscene = " +
+            toml_string(std::filesystem::absolute(sc.file).string()) +
+            "\nresolution = " + std::to_string(sc.resolution) + "\n");
   }
   progress bar(sc.name, sc.max_steps, opt.quiet, sc.stop_at_nf_initiation);
   std::vector<history_row> history{detail::make_history(s)};
-  if (sc.vtu) writer.write_frame(detail::make_frame(s));
   std::size_t last_frame = 0, analysed_events = 0, stop_at = sc.max_steps;
-  const mode_context modes{x0, marks, net, dx, mode_options_of(sc)};  // analysis.hpp
   std::size_t runaway_events = 0;  // the event count at the last runaway check
   std::string reason = "max_steps";
+  double seconds_before = 0, cpu_before = 0;  // spent before a resume
+  if (resumed) {
+    out.resumed_from = s.step_count();
+    history = std::move(resumed->history);
+    writer.restore_frames(std::move(resumed->frames));
+    last_frame = resumed->last_frame, analysed_events = resumed->analysed_events;
+    stop_at = resumed->stop_at, runaway_events = resumed->runaway_events;
+    reason = resumed->reason;
+    seconds_before = resumed->seconds, cpu_before = resumed->cpu_seconds;
+    if (boundary_kirsch.active()) boundary_kirsch.apply(s.policy().boundary, s.water_pressure());
+  } else if (sc.vtu) {
+    writer.write_frame(detail::make_frame(s));
+  }
+  const mode_context modes{x0, marks, net, dx, mode_options_of(sc)};  // analysis.hpp
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
-  const auto& boundary_kirsch = model.boundary_kirsch;  // confining.boundary_stress = "kirsch"
+  auto last_checkpoint = t0;
+  auto spent = [&] {
+    return std::pair{
+        seconds_before +
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+        cpu_before + double(std::clock() - c0) / CLOCKS_PER_SEC};
+  };
   while (s.step_count() < stop_at) {
     s.step();
     if (boundary_kirsch.active()) boundary_kirsch.apply(s.policy().boundary, s.water_pressure());
@@ -210,12 +240,19 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
       }
     }
     bar.update(n, s.water_pressure(), s.events().size());
+    if (sc.checkpoint_every > 0 && s.step_count() < stop_at &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
+            sc.checkpoint_every) {
+      const auto [sec, cpu] = spent();
+      write_run_checkpoint(writer.directory(), s,
+                           loop_state{history, writer.frames(), last_frame, analysed_events,
+                                      stop_at, runaway_events, reason, sec, cpu});
+      last_checkpoint = std::chrono::steady_clock::now();
+    }
   }
   bar.finish(s.step_count(), s.water_pressure(), s.events().size());
-  const std::clock_t c1 = std::clock();
   auto& sum = out.summary;
-  sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  sum.cpu_seconds = double(c1 - c0) / CLOCKS_PER_SEC;
+  std::tie(sum.seconds, sum.cpu_seconds) = spent();
   sum.steps = s.step_count();
   sum.events = s.events().size();
   sum.simulated_time = s.time();
@@ -234,6 +271,7 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   writer.write_events(s.events());
   writer.write_loads(sum.report);
   writer.write_summary(sum);
+  remove_run_checkpoints(writer.directory());
   return out;
 }
 

@@ -717,6 +717,8 @@ scene_spec read_scene(const std::filesystem::path& file) {
     s.history_every =
         static_cast<std::size_t>(r.integer("history_every", 1, 1000000000, "steps", 100));
     s.particles_csv = r.boolean("particles_csv", true);
+    s.checkpoint_every =
+        r.number("checkpoint_every", closed(0, 1e7, "wall seconds (0: no checkpoints)"), 600.0);
     r.finish();
   }
   validate_geometry(s);

@@ -144,6 +144,9 @@ struct scene_spec {
   std::size_t history_every = 100;
   bool vtu = true;
   bool particles_csv = true;
+  /// Wall seconds between checkpoints (checkpoint.bin in the results folder; `iksph resume`);
+  /// 0: none.
+  double checkpoint_every = 600;
 
   [[nodiscard]] double width() const { return upper[0] - lower[0]; }
   [[nodiscard]] double height() const { return upper[1] - lower[1]; }

@@ -138,6 +138,11 @@ class collection {
   /// Writes the collection atomically (temporary name, then rename).
   void write(const std::filesystem::path& path) const { iksph::io::write_file_atomic(path, str()); }
   [[nodiscard]] std::size_t size() const noexcept { return frames_.size(); }
+  /// The series as (time, file) pairs; `assign` replaces it (a resumed run's).
+  [[nodiscard]] const std::vector<std::pair<double, std::string>>& entries() const noexcept {
+    return frames_;
+  }
+  void assign(std::vector<std::pair<double, std::string>> frames) { frames_ = std::move(frames); }
 
  private:
   std::vector<std::pair<double, std::string>> frames_;
