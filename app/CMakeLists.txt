@@ -47,6 +47,8 @@ endif()
 
 option(IKSPH_APP_ALL_CONFIGURATIONS
        "Build every kernel x criterion x pair-rule configuration into the iksph app" ON)
+set(IKSPH_APP_CONFIGURATIONS "" CACHE STRING
+    "Build only the first N configurations of the table (1: the defaults; 4: cubic spline x Mohr-Coulomb with every pair rule, presets::hydrofrac's included); empty: all, or 1 with IKSPH_APP_ALL_CONFIGURATIONS=OFF")
 
 # The configurations: the product of the axes of configurations.hpp (kernels x criteria x
 # pair_rules), read from its three axis<...> lists; one translation unit each (instance_<K>.cpp
@@ -64,7 +66,15 @@ foreach(_axis IN ITEMS kernels criteria pair_rules)
   list(LENGTH _entries _n_entries)
   math(EXPR _app_configurations "${_app_configurations} * ${_n_entries}")
 endforeach()
-if(NOT IKSPH_APP_ALL_CONFIGURATIONS)
+set(_app_all ${_app_configurations})
+if(NOT IKSPH_APP_CONFIGURATIONS STREQUAL "")
+  if(NOT IKSPH_APP_CONFIGURATIONS MATCHES "^[1-9][0-9]*$" OR
+     IKSPH_APP_CONFIGURATIONS GREATER _app_configurations)
+    message(FATAL_ERROR "IKSPH_APP_CONFIGURATIONS must be an integer in [1, ${_app_configurations}] "
+                        "(got '${IKSPH_APP_CONFIGURATIONS}')")
+  endif()
+  set(_app_configurations ${IKSPH_APP_CONFIGURATIONS})
+elseif(NOT IKSPH_APP_ALL_CONFIGURATIONS)
   set(_app_configurations 1)
 endif()
 set(_app_instances "")
@@ -75,14 +85,20 @@ foreach(IKSPH_APP_CONFIGURATION RANGE ${_last})
   list(APPEND _app_instances "${_tu}")
 endforeach()
 message(STATUS "iksph app: ${_app_configurations} configuration(s), one translation unit each")
+# Whether every configuration is built (tests/app, in another scope, reads it: a cache entry).
+if(_app_configurations EQUAL _app_all)
+  set(IKSPH_APP_BUILT_ALL ON CACHE INTERNAL "every app configuration is built")
+else()
+  set(IKSPH_APP_BUILT_ALL OFF CACHE INTERNAL "every app configuration is built")
+endif()
 
 add_executable(iksph_app
   main.cpp scene.cpp output.cpp analysis.cpp dispatch.cpp ${_app_instances})
 set_target_properties(iksph_app PROPERTIES OUTPUT_NAME iksph)
 target_include_directories(iksph_app PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(iksph_app PRIVATE
-  IKSPH_APP_ALL_CONFIGURATIONS=$<BOOL:${IKSPH_APP_ALL_CONFIGURATIONS}>
-  IKSPH_APP_CONFIGURATION_COUNT=${_app_configurations})
+  IKSPH_APP_CONFIGURATION_COUNT=${_app_configurations}
+  IKSPH_APP_TABLE_COUNT=${_app_all})
 target_link_libraries(iksph_app PRIVATE iksph::iksph tomlplusplus::tomlplusplus CLI11::CLI11)
 if(TARGET iksph_warnings)
   target_link_libraries(iksph_app PRIVATE iksph_warnings)

@@ -6,22 +6,35 @@
 
 #include "config.hpp"
 
-#ifndef IKSPH_APP_ALL_CONFIGURATIONS
-#define IKSPH_APP_ALL_CONFIGURATIONS 1
-#endif
-
 namespace iksph_app {
 namespace {
 
-/// The configurations this binary holds: all of the table, or only configuration 0 (the
-/// defaults) with IKSPH_APP_ALL_CONFIGURATIONS=OFF.
-constexpr std::size_t built_count = IKSPH_APP_ALL_CONFIGURATIONS ? configuration_count : 1;
-
+/// The configurations this binary holds: the first IKSPH_APP_CONFIGURATION_COUNT of the table
+/// (app/CMakeLists.txt: all of them; 1, the defaults, with IKSPH_APP_ALL_CONFIGURATIONS=OFF; or
+/// the number IKSPH_APP_CONFIGURATIONS asks for).
 #ifdef IKSPH_APP_CONFIGURATION_COUNT
-static_assert(built_count == IKSPH_APP_CONFIGURATION_COUNT,
-              "app/CMakeLists.txt generated another number of instance translation units than "
-              "configurations.hpp holds: keep each axis on one using-declaration");
+constexpr std::size_t built_count = IKSPH_APP_CONFIGURATION_COUNT;
+#else
+constexpr std::size_t built_count = configuration_count;
 #endif
+static_assert(built_count >= 1 && built_count <= configuration_count,
+              "the app holds between 1 and all the configurations of configurations.hpp");
+#ifdef IKSPH_APP_TABLE_COUNT
+static_assert(IKSPH_APP_TABLE_COUNT == configuration_count,
+              "app/CMakeLists.txt read another number of configurations than configurations.hpp "
+              "holds: keep each axis on one using-declaration");
+#endif
+
+/// "kernel = ..., criterion = ..., pair_rule = ..." of configuration k (configurations.hpp).
+std::string describe(std::size_t k) {
+  return std::string("kernel = \"") + kernels::name(k / (criteria::size * pair_rules::size)) +
+         "\", criterion = \"" + criteria::name(k / pair_rules::size % criteria::size) +
+         "\", pair_rule = \"" + pair_rules::name(k % pair_rules::size) + "\"" +
+         (pair_rules::contact(k % pair_rules::size) == contact_choice::none
+              ? ""
+              : std::string(", contact = \"") +
+                    contact_names[std::size_t(pair_rules::contact(k % pair_rules::size))] + "\"");
+}
 
 using run_function = run_outcome (*)(const scene_spec&, const run_options&);
 
@@ -36,14 +49,18 @@ constexpr auto runs = runs_of(std::make_index_sequence<built_count>{});
 
 run_outcome dispatch(const scene_spec& s, const run_options& o) {
   const std::size_t k = configuration_index(s);
-  if (k >= built_count)
-    throw scene_error(s.file.string() +
-                      ": field 'method': this iksph was built with "
-                      "IKSPH_APP_ALL_CONFIGURATIONS=OFF and runs only kernel = \"" +
-                      kernels::name(0) + "\", criterion = \"" + criteria::name(0) +
-                      "\", pair_rule = \"" + pair_rules::name(0) +
-                      "\"; allowed: that configuration (rebuild with "
-                      "-DIKSPH_APP_ALL_CONFIGURATIONS=ON for the others)");
+  if (k >= built_count) {
+    std::string allowed;
+    for (std::size_t j = 0; j < built_count; ++j) allowed += (j ? "; " : "") + describe(j);
+    throw scene_error(s.file.string() + ": field 'method': this iksph was built with " +
+                      std::to_string(built_count) + " of the " +
+                      std::to_string(configuration_count) +
+                      " configurations (IKSPH_APP_CONFIGURATIONS, IKSPH_APP_ALL_CONFIGURATIONS); "
+                      "allowed: " +
+                      allowed +
+                      " (rebuild with -DIKSPH_APP_ALL_CONFIGURATIONS=ON "
+                      "-DIKSPH_APP_CONFIGURATIONS= for the others)");
+  }
   return runs[k](s, o);
 }
 

@@ -2,9 +2,12 @@
 # The main job: install packages, build in Release and run from the repository root
 #  1. the validation flagship kirsch_hole (results/kirsch_hole.{log,csv,png}; extra arguments go
 #     to it), then
-#  2. one of the paper's cases through the app: B2 (theta = 50 deg) at 60 x 60 particles with the
-#     paper's loading rate per unit length (results/B2_res60/: summary.json, CSVs, VTU/PVD and
-#     the pictures of scripts/plot_run.py). Set IKSPH_MAIN_JOB_PAPER=0 to skip it.
+#  2. one of the paper's cases through the app with presets::hydrofrac's physics (Coulomb
+#     contact, the natural fractures as weak planes): A2 (sigma_y = 15 MPa, theta = 50 deg;
+#     scenes/studies/A2_hydrofrac.toml) at 60 x 60 particles with the paper's loading rate per
+#     unit length (results/A2_hydrofrac_res60/: summary.json with the per-fracture modes, CSVs,
+#     VTU/PVD, the pictures of scripts/plot_run.py, and the modes table of
+#     scripts/mode_table.py). Set IKSPH_MAIN_JOB_PAPER=0 to skip it.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -19,7 +22,9 @@ if [[ ! -f examples/kirsch_hole.cpp && ! -f examples/kirsch_hole/CMakeLists.txt 
        "examples/kirsch_hole/CMakeLists.txt), so there is nothing to run"
 fi
 
-cmake --preset release -DIKSPH_APP_ALL_CONFIGURATIONS=OFF  # the app's default configuration only
+# The app's first 4 configurations only: cubic spline x Mohr-Coulomb with every pair rule, the
+# paper's and hydrofrac's (moving ghosts with Coulomb contact) among them.
+cmake --preset release -DIKSPH_APP_CONFIGURATIONS=4
 cmake --build --preset release -j2 --target kirsch_hole
 exe=build/release/examples/kirsch_hole
 [[ -x "$exe" ]] || fail "the build did not produce $exe"
@@ -42,11 +47,13 @@ if [[ "${IKSPH_MAIN_JOB_PAPER:-1}" != 0 ]]; then
   cmake --build --preset release -j2 --target iksph_app
   app=build/release/app/iksph
   [[ -x "$app" ]] || fail "the build did not produce $app (are libtomlplusplus-dev and libcli11-dev installed?)"
-  out="$IKSPH_RESULTS_DIR/B2_res60"
-  echo "main_job: running $app run scenes/paper/B2.toml --resolution 60 (outputs in $out)"
-  "$app" run scenes/paper/B2.toml --resolution 60 --output "$out"
+  out="$IKSPH_RESULTS_DIR/A2_hydrofrac_res60"
+  scene=scenes/studies/A2_hydrofrac.toml
+  echo "main_job: running $app run $scene --resolution 60 (outputs in $out)"
+  "$app" run "$scene" --resolution 60 --output "$out"
   py=python3
   [[ -x /usr/bin/python3 ]] && py=/usr/bin/python3
   "$py" scripts/plot_run.py "$out"
+  "$py" scripts/mode_table.py "$out" | tee "$out/modes.md"
 fi
 echo "main_job: done; results in $IKSPH_RESULTS_DIR"

@@ -2,9 +2,11 @@
 """Pictures of iksph app runs (matplotlib; Debian: python3-matplotlib, python3-numpy).
 
 Per results folder (written by `iksph run`), into that folder:
-  crack_pattern.png         solid, damaged and water particles in distinct colours
-                            (as the paper's Figs. 8, 10, 12);
-  max_principal_stress.png  the maximum principal stress field (tension positive, MPa);
+  crack_pattern.png         intact rock as a flat background, damaged and water particles
+                            drawn over it, the natural fractures of the scene as lines (as the
+                            paper's Figs. 8, 10, 12);
+  max_principal_stress.png  the maximum principal stress field (tension positive, MPa; a
+                            diverging map centred at zero);
   pressure_history.png      water pressure against step, with the characteristic loads.
 Per series (e.g. A1-A4), with --chart FILE: the characteristic loads (HF initiation,
 approaching, NF initiation) against the series variable (as the paper's Figs. 9, 11, 13),
@@ -56,11 +58,36 @@ def read_csv(path):
     return np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding="utf-8")
 
 
-def marker_size(ax, fig, dx, width):
-    """Scatter size (points^2) that makes a square marker about one particle spacing wide."""
+# Markers a little wider than the spacing overlap their neighbours: a lattice of exactly
+# spacing-wide squares shows the gaps between them as a moire of white lines at 300 x 300.
+OVERLAP = 1.4
+
+
+def marker_size(ax, fig, dx, width, overlap=OVERLAP):
+    """Scatter size (points^2) of a square marker `overlap` particle spacings wide."""
     ax_width_in = fig.get_size_inches()[0] * ax.get_position().width
-    side_pt = 72.0 * ax_width_in * dx / width
+    side_pt = 72.0 * ax_width_in * overlap * dx / width
     return max(side_pt ** 2, 0.05)
+
+
+def natural_fractures(folder):
+    """The natural fractures of the run's scene.toml as ((x0, y0), (x1, y1)) segments."""
+    try:
+        with open(os.path.join(folder, "scene.toml"), "rb") as f:
+            scene = tomllib.load(f)
+    except (OSError, tomllib.TOMLDecodeError):
+        return []
+    out = []
+    for fr in scene.get("fractures", []):
+        if fr.get("kind") != "natural":
+            continue
+        if "from" in fr and "to" in fr:
+            out.append((tuple(fr["from"]), tuple(fr["to"])))
+        elif "centre" in fr and "length" in fr and "angle" in fr:
+            c, h, t = fr["centre"], fr["length"] / 2, np.radians(fr["angle"])
+            d = (h * np.cos(t), h * np.sin(t))
+            out.append(((c[0] - d[0], c[1] - d[1]), (c[0] + d[0], c[1] + d[1])))
+    return out
 
 
 def particle_axes(summary, title):
@@ -85,10 +112,21 @@ def plot_run(folder):
     fig, ax = particle_axes(summary, f"crack pattern at step {summary['steps']}, "
                                      f"p_l = {summary['final_water_pressure_Pa'] / 1e6:.2f} MPa")
     s = marker_size(ax, fig, sc["dx_m"], width)
-    for k in range(3):
+    half = sc["dx_m"] / 2
+    solid = state == 0
+    # Intact rock: one flat rectangle over the particles' extent (no lattice to alias), with the
+    # intact particles' count in the legend; the failed ones drawn over it.
+    ax.add_patch(plt.Rectangle((x.min() - half, y.min() - half), np.ptp(x) + 2 * half,
+                               np.ptp(y) + 2 * half, facecolor=STATE_COLOURS[0], edgecolor="none",
+                               label=f"{STATE_NAMES[0]} ({int(solid.sum())})", zorder=0))
+    for k in (1, 2):
         m = state == k
-        ax.scatter(x[m], y[m], s=s, marker="s", c=STATE_COLOURS[k], linewidths=0,
+        ax.scatter(x[m], y[m], s=s, marker="s", c=STATE_COLOURS[k], linewidths=0, zorder=2,
                    label=f"{STATE_NAMES[k]} ({int(m.sum())})")
+    for k, (a, b) in enumerate(natural_fractures(folder)):
+        ax.plot([a[0], b[0]], [a[1], b[1]], "-", color="#303030", lw=0.8, zorder=3,
+                label="natural fracture (scene)" if k == 0 else None)
+    ax.autoscale_view()
     ax.legend(loc="upper right", fontsize=8, markerscale=max(1.0, 6 / np.sqrt(s)))
     written.append(save(fig, os.path.join(folder, "crack_pattern.png")))
 
@@ -96,11 +134,12 @@ def plot_run(folder):
     fig, ax = particle_axes(summary, "maximum principal stress s1 (tension positive, with sigma_zz)")
     solid = state == 0
     lo, hi = (np.percentile(s1[solid], [0.5, 99.5]) if solid.any() else (-1.0, 1.0))
-    if hi - lo < 1e-9:
-        lo, hi = lo - 0.5, hi + 0.5
-    # Diverging about zero when the field holds tension and compression, else a plain range.
+    if max(abs(lo), abs(hi)) < 1e-9:
+        lo, hi = -1.0, 1.0
+    # Centred at zero: white is s1 = 0, red tension, blue compression. Each side spans its own
+    # range when the field holds both; a one-signed field spans +-its largest magnitude.
     norm = (mcolors.TwoSlopeNorm(vmin=lo, vcenter=0.0, vmax=hi) if lo < 0 < hi
-            else mcolors.Normalize(vmin=lo, vmax=hi))
+            else mcolors.CenteredNorm(vcenter=0.0, halfrange=max(abs(lo), abs(hi))))
     ax.scatter(x[~solid], y[~solid], s=s, marker="s", c="#808080", linewidths=0,
                label="damaged or water")
     art = ax.scatter(x[solid], y[solid], s=s, marker="s", c=s1[solid], cmap="RdBu_r", norm=norm,

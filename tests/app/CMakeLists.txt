@@ -9,8 +9,14 @@
 #   app/run_contact_weak_plane, app/modes_contact_weak_plane, app/run_contact_runaway,
 #   app/modes_contact_runaway  contact = "coulomb" with a weak-plane NF; summary.json's "modes"
 #                            (check_modes.py); the runaway stop;
+#   app/resume               checkpoint and resume (check_resume.py): three runs killed with
+#                            SIGKILL and resumed give byte-identical files; a changed scene is
+#                            refused;
+#   app/write_failure        a run whose checkpoint cannot be written (file-size limit) stops
+#                            with exit 2 and one line, keeps its last checkpoint, resumes;
 #   app/vtk_reader           reads its PVD/VTU with VTK's own XML reader (python3-vtk9);
 #   app/plot                 scripts/plot_run.py draws its pictures (python3-matplotlib);
+#   app/plot_no_moire        its crack pattern of a 300 x 300 run has a flat rock background;
 #   app/breakdown_rings_8, app/breakdown_rings_16 (label "slow"; 8: at the first ring vs P_b(r1),
 #                            16: judged at the wall vs P_b(a))
 #                            breakdown of a ring well (breakdown/*.toml) at a/dx = 8 and 16 against
@@ -25,7 +31,7 @@ get_filename_component(_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 set(_env "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 
 # --- The breakdown scenes pass `iksph check` (they need the non-default configurations) ----------
-if(IKSPH_APP_ALL_CONFIGURATIONS)
+if(IKSPH_APP_BUILT_ALL)
   file(GLOB _breakdown_scenes CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/breakdown/*.toml")
   list(SORT _breakdown_scenes)
   foreach(_scene IN LISTS _breakdown_scenes)
@@ -41,7 +47,7 @@ list(SORT _scenes)
 foreach(_scene IN LISTS _scenes)
   string(REGEX REPLACE "\\.toml$" "" _name "${_scene}")
   if((_name STREQUAL "examples/options" OR _name STREQUAL "studies/B2_hydrofrac")
-     AND NOT IKSPH_APP_ALL_CONFIGURATIONS)
+     AND NOT IKSPH_APP_BUILT_ALL)
     continue()  # needs the configurations that IKSPH_APP_ALL_CONFIGURATIONS=OFF leaves out
   endif()
   add_test(NAME app/check/${_name} COMMAND iksph_app check "${_root}/scenes/${_scene}")
@@ -105,7 +111,7 @@ set_tests_properties(app/run_quick PROPERTIES LABELS app FIXTURES_SETUP iksph_ap
 
 # The non-default configurations (Wendland C2, Rankine, shielded rule, artificial stress,
 # damping, Pa/s) run through.
-if(IKSPH_APP_ALL_CONFIGURATIONS)
+if(IKSPH_APP_BUILT_ALL)
   add_test(NAME app/run_options
     COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
             $<TARGET_FILE:iksph_app> run "${_root}/scenes/examples/options.toml" --quiet
@@ -154,6 +160,11 @@ if(_py_mpl)
     COMMAND "${_py_mpl}" "${CMAKE_CURRENT_SOURCE_DIR}/check_plots.py"
             "${_root}/scripts/plot_run.py" "${_quick}")
   set_tests_properties(app/plot PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_quick)
+  # The crack pattern of B2 at its 300 x 300 (3 steps): the rock a flat background, no moire.
+  add_test(NAME app/plot_no_moire
+    COMMAND "${_py_mpl}" "${CMAKE_CURRENT_SOURCE_DIR}/check_moire.py" $<TARGET_FILE:iksph_app>
+            "${_root}/scenes/paper/B2.toml" "${CMAKE_CURRENT_BINARY_DIR}/moire")
+  set_tests_properties(app/plot_no_moire PROPERTIES LABELS app)
 else()
   message(STATUS "iksph app tests: app/plot skipped (no python3 with matplotlib and numpy)")
 endif()
@@ -165,7 +176,7 @@ endif()
 # [analysis] runaway_rate set so low that the first 20 new failures are a runaway: the run stops
 # with stop_reason "runaway".
 iksph_app_find_python(_py_json json)
-if(IKSPH_APP_ALL_CONFIGURATIONS AND _py_json)
+if(IKSPH_APP_BUILT_ALL AND _py_json)
   foreach(_case "contact_weak_plane;max_steps" "contact_runaway;runaway")
     list(GET _case 0 _name)
     list(GET _case 1 _stop)
@@ -189,7 +200,7 @@ endif()
 # --- Breakdown of a ring well through the app, a/dx = 8 and 16 (issue #15 item 3) -------------
 # run_breakdown.py needs only the standard library (tomllib: Python >= 3.11).
 iksph_app_find_python(_py_toml tomllib)
-if(_py_toml AND IKSPH_APP_ALL_CONFIGURATIONS)
+if(_py_toml AND IKSPH_APP_BUILT_ALL)
   # a/dx = 8: the local criterion at the first ring against P_b(r1) (judged at the wall, the
   # app misses P_b(a) by up to +6.9% at this resolution: docs/validation.md); a/dx = 16: judged
   # at the wall against Hubbert-Willis at r = a (issue #15's acceptance).
@@ -207,4 +218,22 @@ if(_py_toml AND IKSPH_APP_ALL_CONFIGURATIONS)
 else()
   message(STATUS "iksph app tests: app/breakdown_rings_* skipped (needs python3 >= 3.11 and "
                  "IKSPH_APP_ALL_CONFIGURATIONS=ON)")
+endif()
+
+# --- Checkpoint and resume (issue #19 item 1) ---------------------------------------------------
+# The quick scene at 80 x 80, checkpointed every 0.25 s, killed three times with SIGKILL and
+# resumed: every output file byte-identical to the uninterrupted run's (check_resume.py; standard
+# library only; about 30 s).
+if(_py_json)
+  add_test(NAME app/resume
+    COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_resume.py" $<TARGET_FILE:iksph_app>
+            "${_root}/scenes/examples/quick.toml" "${CMAKE_CURRENT_BINARY_DIR}/resume")
+  set_tests_properties(app/resume PROPERTIES LABELS app TIMEOUT 300)
+  # A write failure (a file-size limit, as a full disk): exit 2, one line, the last checkpoint
+  # kept, and the resumed run byte-identical (about 15 s).
+  add_test(NAME app/write_failure
+    COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_resume.py" --write-failure
+            $<TARGET_FILE:iksph_app> "${_root}/scenes/examples/quick.toml"
+            "${CMAKE_CURRENT_BINARY_DIR}/write_failure")
+  set_tests_properties(app/write_failure PROPERTIES LABELS app TIMEOUT 300)
 endif()
