@@ -57,26 +57,44 @@ def same_outputs(a, b):
     return len(fa)
 
 
-def write_failure(app, quick, work):
+ENV = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="passive")
+
+
+def set_up(app, quick, work, name, output_keys):
+    """A fresh WORK with QUICK's scene as WORK/name, `output_keys` added to its [output]; runs it
+    uninterrupted into WORK/full. Returns the run command (without its folder) and the wall time."""
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
     text = quick.read_text()
-    scene = work / "nofail.toml"
-    scene.write_text(text.replace("[output]\n", "[output]\ncheckpoint_every = 0.1  # s\nvtu = false\n", 1))
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="passive")
+    if "[output]\n" not in text:
+        fail(f"{quick} has no [output] table")
+    scene = work / name
+    scene.write_text(text.replace("[output]\n", "[output]\n" + output_keys, 1))
     run = [app, "run", str(scene), "--resolution", "80", "--quiet", "--output"]
     t0 = time.monotonic()
-    r = subprocess.run(run + [str(work / "full")], env=env, capture_output=True, text=True)
+    r = subprocess.run(run + [str(work / "full")], env=ENV, capture_output=True, text=True)
     wall = time.monotonic() - t0
     if r.returncode != 0:
         fail(f"the uninterrupted run failed ({r.returncode}): {r.stderr}")
-    # The size of a checkpoint before HF initiation (the event log still empty).
-    probe = work / "probe"
-    p = subprocess.Popen(run + [str(probe)], env=env, stdout=subprocess.DEVNULL,
-                         stderr=subprocess.DEVNULL)
-    time.sleep(0.3 * wall)
+    return run, wall
+
+
+def start_and_kill(cmd, delay):
+    """Starts cmd, SIGKILLs it after `delay` s; False when it had ended before."""
+    p = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(delay)
+    if p.poll() is not None:
+        return False
     p.send_signal(signal.SIGKILL)
     p.wait()
+    return True
+
+
+def write_failure(app, quick, work):
+    run, wall = set_up(app, quick, work, "nofail.toml", "checkpoint_every = 0.1  # s\nvtu = false\n")
+    # The size of a checkpoint before HF initiation (the event log still empty).
+    probe = work / "probe"
+    start_and_kill(run + [str(probe)], 0.3 * wall)
     cps = [probe / n for n in ("checkpoint.bin", "checkpoint.prev.bin") if (probe / n).exists()]
     if not cps:
         fail("the probe run wrote no checkpoint in 0.3 of the run's wall time")
@@ -87,7 +105,7 @@ def write_failure(app, quick, work):
         resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
 
     d = work / "limited"
-    r = subprocess.run(run + [str(d)], env=env, capture_output=True, text=True,
+    r = subprocess.run(run + [str(d)], env=ENV, capture_output=True, text=True,
                        preexec_fn=limited)
     lines = r.stderr.strip().splitlines()
     if r.returncode != 2 or len(lines) != 1 or "cannot write" not in lines[0]:
@@ -101,7 +119,7 @@ def write_failure(app, quick, work):
     if not any(f.startswith("checkpoint") for f in left):
         fail(f"the failed run kept no checkpoint: {left}")
     print(f"files limited to {limit} bytes: exit 2, {lines[0]}; kept {left}")
-    r = subprocess.run([app, "resume", str(d), "--quiet"], env=env, capture_output=True,
+    r = subprocess.run([app, "resume", str(d), "--quiet"], env=ENV, capture_output=True,
                        text=True)
     m = re.search(r"resumed from the checkpoint at step (\d+)", r.stdout)
     if r.returncode != 0 or not m:
@@ -119,21 +137,7 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     app, quick, work = argv[1], Path(argv[2]), Path(argv[3])
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
-    text = quick.read_text()
-    if "[output]\n" not in text:
-        fail(f"{quick} has no [output] table")
-    scene = work / "resume.toml"
-    scene.write_text(text.replace("[output]\n", "[output]\ncheckpoint_every = 0.25  # s\n", 1))
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="passive")
-    run = [app, "run", str(scene), "--resolution", "80", "--quiet", "--output"]
-
-    t0 = time.monotonic()
-    r = subprocess.run(run + [str(work / "full")], env=env, capture_output=True, text=True)
-    wall = time.monotonic() - t0
-    if r.returncode != 0:
-        fail(f"the uninterrupted run failed ({r.returncode}): {r.stderr}")
+    run, wall = set_up(app, quick, work, "resume.toml", "checkpoint_every = 0.25  # s\n")
     print(f"uninterrupted run: {wall:.1f} s wall")
 
     used = 0
@@ -142,19 +146,14 @@ def main(argv):
         delay = frac * wall
         for _ in range(4):  # a run faster than the uninterrupted one: kill it sooner
             shutil.rmtree(d, ignore_errors=True)
-            p = subprocess.Popen(run + [str(d)], env=env, stdout=subprocess.DEVNULL,
-                                 stderr=subprocess.DEVNULL)
-            time.sleep(delay)
-            if p.poll() is None:
+            if start_and_kill(run + [str(d)], delay):
                 break
             delay /= 2
         else:
             fail(f"run {k} ended before every kill (last at {delay:.2f} s)")
-        p.send_signal(signal.SIGKILL)
-        p.wait()
         had = (d / "checkpoint.bin").exists() or (d / "checkpoint.prev.bin").exists()
         used += had
-        r = subprocess.run([app, "resume", str(d), "--quiet"], env=env, capture_output=True,
+        r = subprocess.run([app, "resume", str(d), "--quiet"], env=ENV, capture_output=True,
                            text=True)
         if r.returncode != 0:
             fail(f"resume {k} failed ({r.returncode}): {r.stderr}")
@@ -168,21 +167,18 @@ def main(argv):
     if used < 2:
         fail(f"only {used} of 3 kills came after a checkpoint: the test did not test restoring")
 
-    r = subprocess.run([app, "resume", str(work / "full")], env=env, capture_output=True,
+    r = subprocess.run([app, "resume", str(work / "full")], env=ENV, capture_output=True,
                        text=True)
     if r.returncode != 0 or "nothing to resume" not in r.stdout:
         fail(f"resuming a finished run: rc {r.returncode}, {r.stdout} {r.stderr}")
 
     changed = work / "changed.toml"
-    shutil.copy(scene, changed)
+    shutil.copy(work / "resume.toml", changed)
     d = work / "changed"
-    p = subprocess.Popen([app, "run", str(changed), "--resolution", "80", "--quiet", "--output",
-                          str(d)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    time.sleep(0.5 * wall)
-    p.send_signal(signal.SIGKILL)
-    p.wait()
+    start_and_kill([app, "run", str(changed), "--resolution", "80", "--quiet", "--output", str(d)],
+                   0.5 * wall)
     changed.write_text(changed.read_text() + "\n# edited\n")
-    r = subprocess.run([app, "resume", str(d)], env=env, capture_output=True, text=True)
+    r = subprocess.run([app, "resume", str(d)], env=ENV, capture_output=True, text=True)
     if r.returncode != 1 or "changed.toml' has changed" not in r.stderr:
         fail(f"a resume after the scene changed: rc {r.returncode}, stderr {r.stderr!r}")
     print("a changed scene is refused:", r.stderr.strip())
