@@ -163,7 +163,10 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   const auto& boundary_kirsch = model.boundary_kirsch;  // confining.boundary_stress = "kirsch"
   // A resumed run continues from its last checkpoint (resume.hpp); without one it starts over.
   std::optional<loop_state> resumed;
-  if (opt.resume) resumed = read_run_checkpoint(writer.directory(), s);
+  if (opt.resume)
+    resumed = read_run_checkpoint(writer.directory(), s);
+  else  // a new run in an old folder: no checkpoint of the old run may be resumed later
+    remove_run_checkpoints(writer.directory());
   if (!resumed) {  // the scene as read, and how it was run, for the record and for a resume
     std::ifstream in(sc.file, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
