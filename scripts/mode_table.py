@@ -19,16 +19,22 @@ def main(argv):
     if len(argv) < 2:
         print(__doc__, file=sys.stderr)
         return 2
-    print("| run | NF | HF init. (MPa) | reached (MPa) | crossed | arrested | dilated (aperture, um) "
-          "| slipped (slip, um) | activated tips (MPa) | offset | branches | balance failures | stop | wall (s) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for d in argv[1:]:
+    runs = []
+    for d in argv[1:]:  # all read before anything is printed
         path = Path(d) / "summary.json"
         try:
-            s = json.loads(path.read_text())
+            runs.append(json.loads(path.read_text()))
         except (OSError, json.JSONDecodeError) as e:
             print(f"mode_table: cannot read {path}: {e}", file=sys.stderr)
             return 1
+        if "modes" not in runs[-1]:
+            print(f"mode_table: {path} has no 'modes' (an app older than issue #16's)",
+                  file=sys.stderr)
+            return 1
+    print("| run | NF | HF init. (MPa) | reached (MPa) | crossed | arrested | dilated (aperture, um) "
+          "| slipped (slip, um) | activated tips (MPa) | offset | branches | balance failures | stop | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for s in runs:
         m = s["modes"]
         for k, nf in enumerate(m["natural"]):
             tips = ", ".join(f"{t['end']} {t['pressure_Pa'] / 1e6:.2f}" for t in nf["activated_tips"]) or "none"

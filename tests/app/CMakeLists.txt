@@ -192,6 +192,13 @@ if(IKSPH_APP_BUILT_ALL AND _py_json)
     set_tests_properties(app/modes_${_name} PROPERTIES LABELS app
       FIXTURES_REQUIRED iksph_app_${_name})
   endforeach()
+  # scripts/mode_table.py tabulates that run's two natural fractures.
+  add_test(NAME app/mode_table
+    COMMAND "${_py_json}" "${_root}/scripts/mode_table.py"
+            "${CMAKE_CURRENT_BINARY_DIR}/contact_weak_plane")
+  set_tests_properties(app/mode_table PROPERTIES LABELS app
+    FIXTURES_REQUIRED iksph_app_contact_weak_plane
+    PASS_REGULAR_EXPRESSION "\\| contact_weak_plane \\| 0 \\|.*\\| contact_weak_plane \\| 1 \\|")
 else()
   message(STATUS "iksph app tests: app/run_contact_* skipped (needs python3 and "
                  "IKSPH_APP_ALL_CONFIGURATIONS=ON)")
