@@ -93,18 +93,40 @@ else()
 endif()
 
 add_executable(iksph_app
-  main.cpp scene.cpp output.cpp analysis.cpp dispatch.cpp ${_app_instances})
+  main.cpp scene.cpp output.cpp analysis.cpp dispatch.cpp sweep.cpp sweep_run.cpp
+  ${_app_instances})
 set_target_properties(iksph_app PROPERTIES OUTPUT_NAME iksph)
 target_include_directories(iksph_app PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(iksph_app PRIVATE
   IKSPH_APP_CONFIGURATION_COUNT=${_app_configurations}
   IKSPH_APP_TABLE_COUNT=${_app_all})
+# `iksph sweep` draws its charts with scripts/plot_sweep.py from here (or $IKSPH_SCRIPTS_DIR).
+set_source_files_properties(sweep_run.cpp PROPERTIES COMPILE_DEFINITIONS
+  "IKSPH_APP_SCRIPTS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../scripts\"")
 target_link_libraries(iksph_app PRIVATE iksph::iksph tomlplusplus::tomlplusplus CLI11::CLI11)
 if(TARGET iksph_warnings)
   target_link_libraries(iksph_app PRIVATE iksph_warnings)
 endif()
 if(IKSPH_INSTALL)
   install(TARGETS iksph_app RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()
+
+# The sweep's pieces in C++ (tests/app/test_sweep_parts.cpp, Catch2 with its own main): the JSON
+# reader of summary.json, the field paths, the cases of a sweep file. Here, not in tests/app,
+# because the toml++ target is visible in this folder only.
+if(IKSPH_BUILD_TESTS OR _iksph_app_standalone)
+  find_package(Catch2 2 QUIET)
+  if(Catch2_FOUND)
+    add_executable(iksph_app_unit "${CMAKE_CURRENT_SOURCE_DIR}/../tests/app/test_sweep_parts.cpp"
+                                  sweep.cpp)
+    target_include_directories(iksph_app_unit PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(iksph_app_unit PRIVATE tomlplusplus::tomlplusplus Catch2::Catch2)
+    if(TARGET iksph_warnings)
+      target_link_libraries(iksph_app_unit PRIVATE iksph_warnings)
+    endif()
+    add_test(NAME app/unit/sweep_parts COMMAND iksph_app_unit)
+    set_tests_properties(app/unit/sweep_parts PROPERTIES LABELS app)
+  endif()
 endif()
 
 if(_iksph_app_standalone)

@@ -2,9 +2,13 @@
 //   iksph run scenes/paper/B2.toml --resolution 60
 //   iksph check scenes/paper/*.toml
 //   iksph resume results/B2_res60
-// Exit status: 0 success, 1 a scene (or option) error, 2 a run failure, 3 the run diverged.
+//   iksph sweep scenes/sweeps/crossing_map.toml --jobs 2
+// Exit status: 0 success, 1 a scene (or option) error, 2 a run failure (a sweep: one or more
+// cases failed), 3 the run diverged.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +26,8 @@
 #include "output.hpp"
 #include "resume.hpp"
 #include "scene.hpp"
+#include "sweep.hpp"
+#include "sweep_detail.hpp"
 
 namespace {
 
@@ -173,6 +179,58 @@ int resume(const std::filesystem::path& dir, bool quiet) {
   return run(scene_file, resolution, dir.string(), quiet, true);
 }
 
+/// Runs a sweep file's cases (app/sweep.hpp); the command line's values replace the file's.
+int sweep(const std::string& file, std::optional<int> jobs, std::optional<int> resolution,
+          const std::string& output, bool plots, bool check_only, const char* argv0) {
+  namespace fs = std::filesystem;
+  sweep_spec spec;
+  try {
+    spec = read_sweep(file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "iksph sweep: %s\n", e.what());
+    return 1;
+  }
+  if (jobs) spec.jobs = *jobs;
+  if (resolution && spec.resolution_axis()) {
+    std::fprintf(stderr,
+                 "iksph sweep: %s varies the resolution: --resolution is not allowed with it\n",
+                 file.c_str());
+    return 1;
+  }
+  if (resolution) spec.resolution = *resolution;
+  if (!output.empty()) spec.directory = output;
+  if (check_only) {  // `iksph check` of every case's scene, written to a temporary folder
+    std::string tmpl = (fs::temp_directory_path() / "iksph-sweep-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) {
+      std::fprintf(stderr, "iksph sweep: cannot create a temporary folder in %s\n",
+                   fs::temp_directory_path().string().c_str());
+      return 2;
+    }
+    const auto cases = sweep_detail::make_cases(spec);
+    std::printf("iksph sweep %s: checking %zu cases of %s\n", spec.name.c_str(), cases.size(),
+                spec.base.string().c_str());
+    int rc = 0;
+    for (const auto& c : cases) {
+      const std::string f = (fs::path(tmpl) / (c.name + ".toml")).string();
+      std::ofstream(f, std::ios::binary) << c.scene_text;
+      rc = std::max(rc, check({f}, c.resolution));
+    }
+    fs::remove_all(tmpl);
+    return rc;
+  }
+  sweep_options o;
+  o.plots = plots;
+  std::error_code ec;
+  o.executable = fs::read_symlink("/proc/self/exe", ec);  // the binary running now
+  if (ec) o.executable = fs::absolute(argv0);
+  try {
+    return run_sweep(spec, o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "iksph sweep: %s: %s\n", file.c_str(), e.what());
+    return 2;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -207,11 +265,34 @@ int main(int argc, char** argv) {
   resume_cmd->add_option("directory", resume_dir, "Results folder of the run")->required();
   resume_cmd->add_flag("--quiet,-q", resume_quiet, "No progress bar");
 
+  std::string sweep_file, sweep_output;
+  int sweep_jobs = 1, sweep_resolution = 0;
+  bool no_plots = false, sweep_check = false;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a base scene over a grid of field values; write sweep.csv and the charts");
+  sweep_cmd->add_option("sweep_file", sweep_file, "Sweep file (TOML, docs/sweeps.md)")->required();
+  sweep_cmd
+      ->add_option("--jobs,-j", sweep_jobs, "Cases run at a time (default: sweep.jobs, else 1)")
+      ->check(CLI::Range(1, 256));
+  sweep_cmd
+      ->add_option("--resolution,-r", sweep_resolution,
+                   "Particles along x for every case instead of sweep.resolution")
+      ->check(CLI::Range(4, 4000));
+  sweep_cmd->add_option("--output,-o", sweep_output,
+                        "Results folder (default: sweep.directory, else results/<name>)");
+  sweep_cmd->add_flag("--no-plots", no_plots, "Write sweep.csv only (no charts)");
+  sweep_cmd->add_flag("--check", sweep_check,
+                      "Check every case's scene (as `iksph check`) without running or writing");
+
   CLI11_PARSE(app, argc, argv);
   auto given = [](const CLI::App* cmd, int value) {
     return cmd->count("--resolution") ? std::optional<int>(value) : std::nullopt;
   };
   if (*run_cmd) return run(scene_file, given(run_cmd, resolution), output, quiet);
   if (*resume_cmd) return resume(resume_dir, resume_quiet);
+  if (*sweep_cmd)
+    return sweep(sweep_file,
+                 sweep_cmd->count("--jobs") ? std::optional<int>(sweep_jobs) : std::nullopt,
+                 given(sweep_cmd, sweep_resolution), sweep_output, !no_plots, sweep_check, argv[0]);
   return check(check_files, given(check_cmd, check_resolution));
 }

@@ -14,6 +14,12 @@
 #                            refused;
 #   app/write_failure        a run whose checkpoint cannot be written (file-size limit) stops
 #                            with exit 2 and one line, keeps its last checkpoint, resumes;
+#   app/bad_sweep/<name>     each bad sweep file in bad_sweep/*.toml stops `iksph sweep` with
+#                            exit status 1 and the error of its first line, writing nothing;
+#   app/check_sweep/<name>   every shipped sweep (scenes/sweeps) reads and its cases check;
+#   app/sweep                `iksph sweep` (check_sweep.py): a 2 x 2 sweep with a failing case,
+#                            sweep.csv, the regime map's colours, finished cases kept, a killed
+#                            case resumed byte-identical;
 #   app/vtk_reader           reads its PVD/VTU with VTK's own XML reader (python3-vtk9);
 #   app/plot                 scripts/plot_run.py draws its pictures (python3-matplotlib);
 #   app/plot_no_moire        its crack pattern of a 300 x 300 run has a flat rock background;
@@ -46,6 +52,9 @@ file(GLOB_RECURSE _scenes CONFIGURE_DEPENDS RELATIVE "${_root}/scenes" "${_root}
 list(SORT _scenes)
 foreach(_scene IN LISTS _scenes)
   string(REGEX REPLACE "\\.toml$" "" _name "${_scene}")
+  if(_name MATCHES "^sweeps/")
+    continue()  # sweep files, not scenes: app/check_sweep/<name> below
+  endif()
   if((_name STREQUAL "examples/options" OR _name STREQUAL "studies/B2_hydrofrac")
      AND NOT IKSPH_APP_BUILT_ALL)
     continue()  # needs the configurations that IKSPH_APP_ALL_CONFIGURATIONS=OFF leaves out
@@ -243,4 +252,40 @@ if(_py_json)
             $<TARGET_FILE:iksph_app> "${_root}/scenes/examples/quick.toml"
             "${CMAKE_CURRENT_BINARY_DIR}/write_failure")
   set_tests_properties(app/write_failure PROPERTIES LABELS app TIMEOUT 300)
+endif()
+
+# --- Sweeps (issue #19 item 2) -------------------------------------------------------------------
+# Each bad sweep file in bad_sweep/*.toml (first line "# expect: <text>") stops `iksph sweep` with
+# exit status 1 and an error containing <text>, before anything is written.
+file(GLOB _bad_sweeps CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bad_sweep/*.toml")
+list(SORT _bad_sweeps)
+foreach(_file IN LISTS _bad_sweeps)
+  get_filename_component(_name "${_file}" NAME_WE)
+  file(STRINGS "${_file}" _first LIMIT_COUNT 1)
+  if(NOT _first MATCHES "^# expect: (.+)$")
+    message(FATAL_ERROR "${_file}: the first line must read '# expect: <error text>'")
+  endif()
+  add_test(NAME app/bad_sweep/${_name}
+    COMMAND "${CMAKE_COMMAND}" "-DAPP=$<TARGET_FILE:iksph_app>" "-DSWEEP=${_file}"
+            "-DEXPECT=${CMAKE_MATCH_1}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_sweep/${_name}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/run_bad_sweep.cmake")
+  set_tests_properties(app/bad_sweep/${_name} PROPERTIES LABELS app ENVIRONMENT "${_env}")
+endforeach()
+# Every shipped sweep (scenes/sweeps/*.toml) reads, and each of its cases passes `iksph check`.
+file(GLOB _sweeps CONFIGURE_DEPENDS "${_root}/scenes/sweeps/*.toml")
+list(SORT _sweeps)
+foreach(_file IN LISTS _sweeps)
+  get_filename_component(_name "${_file}" NAME_WE)
+  add_test(NAME app/check_sweep/${_name} COMMAND iksph_app sweep "${_file}" --check)
+  set_tests_properties(app/check_sweep/${_name} PROPERTIES LABELS app ENVIRONMENT "${_env}"
+    PASS_REGULAR_EXPRESSION "checking [0-9]+ cases")
+endforeach()
+# A 2 x 2 sweep at 40 x 40 with --jobs 2 and one case made to fail: sweep.csv, the regime map and
+# its colours, the finished cases kept on a second sweep, a killed case resumed byte-identical
+# (check_sweep.py; about 20 s).
+if(_py_mpl)
+  add_test(NAME app/sweep
+    COMMAND "${_py_mpl}" "${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.py" $<TARGET_FILE:iksph_app>
+            "${CMAKE_CURRENT_BINARY_DIR}/sweep")
+  set_tests_properties(app/sweep PROPERTIES LABELS app TIMEOUT 600)
 endif()
