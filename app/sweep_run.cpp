@@ -16,6 +16,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -322,11 +323,32 @@ void draw_charts(const fs::path& dir) {
   }
 }
 
+/// Holds <dir>/sweep.lock (flock) for the life of the sweep and its cases (the descriptor is
+/// inherited by them), so that a second sweep cannot run the same cases at the same time.
+void lock_directory(const fs::path& dir) {
+  const fs::path lock = dir / "sweep.lock";
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot open '" + lock.string() + "': " + std::strerror(errno));
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const std::string pid = last_line(lock);
+    ::close(fd);
+    throw std::runtime_error("another iksph sweep is running in " + dir.string() +
+                             (pid.empty() ? "" : " (pid " + pid + ")") +
+                             "; wait for it to finish or stop it");
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (ftruncate(fd, 0) != 0 || ::write(fd, pid.data(), pid.size()) != ssize_t(pid.size()))
+    throw std::runtime_error("cannot write '" + lock.string() + "'");
+  // fd stays open (and locked) until the process exits
+}
+
 }  // namespace
 
 int run_sweep(const sweep_spec& spec, const sweep_options& opt) {
   const fs::path dir = fs::absolute(spec.directory).lexically_normal();
   fs::create_directories(dir / "scenes");
+  lock_directory(dir);
   const std::vector<sweep_case> cases = make_cases(spec);
   std::vector<case_run> runs(cases.size());
   std::printf("iksph sweep %s: %zu cases of %s into %s, %d at a time\n", spec.name.c_str(),

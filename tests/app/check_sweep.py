@@ -11,7 +11,8 @@
    in sweep.csv (scripts/plot_sweep.py's REGIME_COLOURS) over at least 2% of its pixels.
 2. The same sweep again: the three finished cases are kept (not run), sweep.csv byte-identical.
 3. sweep/interrupted.toml (the quick scene at 80 x 80 checkpointed every 0.25 s, two cases,
-   --jobs 1), killed with SIGKILL (its whole process group) once case_000 has a checkpoint, then
+   --jobs 1): a second sweep of the same folder while it runs is refused (exit 2, "another iksph
+   sweep is running"); the first is killed with SIGKILL (its whole process group) once case_000 has a checkpoint, then
    run again: case_000 is resumed, and every file of it is byte-identical to an uninterrupted run
    of its scene (summary.json compared without its timing keys).
 Exit status 0 when all of it holds. Needs matplotlib (the charts)."""
@@ -123,7 +124,12 @@ def interrupted(app, work):
             os.killpg(p.pid, signal.SIGKILL)
             fail("no checkpoint of case_000 after 120 s")
         time.sleep(0.02)
-    time.sleep(0.1)
+    second = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=60)
+    if second.returncode != 2 or "another iksph sweep is running in" not in second.stderr:
+        os.killpg(p.pid, signal.SIGKILL)
+        fail(f"a second sweep of the same folder was not refused: exit {second.returncode}, "
+             f"{second.stderr!r}")
+    print(f"check_sweep: a second sweep of the same folder is refused: {second.stderr.strip()}")
     os.killpg(p.pid, signal.SIGKILL)  # the sweep and its running case
     p.wait()
     if (out / "case_000" / "summary.json").exists():
