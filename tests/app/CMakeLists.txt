@@ -287,5 +287,12 @@ if(_py_mpl)
   add_test(NAME app/sweep
     COMMAND "${_py_mpl}" "${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.py" $<TARGET_FILE:iksph_app>
             "${CMAKE_CURRENT_BINARY_DIR}/sweep")
-  set_tests_properties(app/sweep PROPERTIES LABELS app TIMEOUT 600)
+  set_tests_properties(app/sweep PROPERTIES LABELS app TIMEOUT 600 FIXTURES_SETUP iksph_app_sweep)
+  # scripts/series_table.py tabulates that sweep's folder as a series (three cases with results,
+  # the failed fourth without).
+  add_test(NAME app/series_table
+    COMMAND "${_py_mpl}" "${_root}/scripts/series_table.py" A
+            "${CMAKE_CURRENT_BINARY_DIR}/sweep/grid_2x2")
+  set_tests_properties(app/series_table PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_sweep
+    PASS_REGULAR_EXPRESSION "\\| A1 \\| 20 \\|.*[0-9]+\\.[0-9]+ / .*\\| A4 \\| 5 \\|[^\n]*not run")
 endif()
