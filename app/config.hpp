@@ -5,7 +5,10 @@
 
 #include <filesystem>
 #include <optional>
+#include <type_traits>
 
+#include "iksph/loading/two_phase_loading.hpp"
+#include "iksph/loading/volume_control.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/stabilisation/gray_monaghan_swift.hpp"
 
@@ -45,6 +48,48 @@ struct switchable_artificial_stress {
 
 static_assert(iksph::ArtificialStress<switchable_artificial_stress>);
 
+/// The fluid loading of the app's contact configurations: the paper's schedule
+/// (two_phase_loading, `schedule`) or, with `[loading] control = "volume"`, the pump
+/// (`volume`, loading/volume_control.hpp), chosen at run time. With the schedule the stepper
+/// measures no network (`measures_network()` false) and every step is the schedule's.
+struct switchable_fluid_loading : iksph::two_phase_loading<double> {
+  iksph::volume_controlled_loading<double> volume;
+  bool volume_control = false;
+
+  [[nodiscard]] bool measures_network() const noexcept { return volume_control; }
+  void update(std::size_t n, double t) { iksph::two_phase_loading<double>::update(n, t); }
+  void update(std::size_t n, double t, const iksph::fluid_network<double>& net) {
+    if (volume_control)
+      volume.update(n, t, net);
+    else
+      iksph::two_phase_loading<double>::update(n, t);
+  }
+  [[nodiscard]] double pressure() const noexcept {
+    return volume_control ? volume.pressure() : iksph::two_phase_loading<double>::pressure();
+  }
+  template <class Vector>
+  [[nodiscard]] double pressure_at(std::size_t, const Vector&) const noexcept {
+    return pressure();
+  }
+  void validate() const {
+    if (volume_control)
+      volume.validate();
+    else
+      iksph::two_phase_loading<double>::validate();
+  }
+  template <class V>
+  void fields(V& v) {
+    iksph::two_phase_loading<double>::fields(v);
+    volume.fields(v);
+  }
+  template <class V>
+  void fields(V& v) const {
+    iksph::two_phase_loading<double>::fields(v);
+    volume.fields(v);
+  }
+};
+static_assert(iksph::NetworkFluidLoading<switchable_fluid_loading>);
+
 /// 2P-IKSPH (presets::two_phase_iksph<2>) with one entry of each axis of the app's table
 /// (configurations.hpp): the scene's kernel, criterion and pair rule with its contact model
 /// (iksph::no_contact for the paper's entries: the type a Config without the slot gets, so their
@@ -56,6 +101,9 @@ struct app_config : iksph::presets::two_phase_iksph<2> {
   using pair_rule = typename PairRuleEntry::type;
   using contact = typename PairRuleEntry::contact_type;
   using artificial_stress = switchable_artificial_stress;
+  /// The paper's loading; with contact also the pump (loading.control = "volume").
+  using fluid_loading = std::conditional_t<contact::enabled, switchable_fluid_loading,
+                                           iksph::two_phase_loading<double>>;
   /// The table's entries: how run_scene builds the criterion and the pair rule from the scene.
   using fracture_entry = CriterionEntry;
   using pair_rule_entry = PairRuleEntry;

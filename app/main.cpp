@@ -43,6 +43,16 @@ std::string load_text(const char* name,
   return b;
 }
 
+/// The loading in a few words: "200 Pa/step", or "pump 0.004 m^2/s" under volume control.
+std::string loading_text(const scene_spec& s) {
+  char b[96];
+  if (s.control == control_choice::volume)
+    std::snprintf(b, sizeof b, "pump %.4g m^2/s", s.injection_rate);
+  else
+    std::snprintf(b, sizeof b, "%.4g %s", s.rate, to_string(s.rate_unit));
+  return b;
+}
+
 /// Reads a scene; `resolution` (particles along x) replaces the file's unless it is nullopt.
 scene_spec load(const std::filesystem::path& file, std::optional<int> resolution) {
   scene_spec s = read_scene(file);
@@ -62,7 +72,7 @@ int check(const std::vector<std::string>& files, std::optional<int> resolution) 
         std::fprintf(stderr, "iksph check: %s\n", w.c_str());
       std::printf(
           "%s: ok (%s: %d x %d particles = %zu + %zu boundary, dx %.4g m, %zu wells, %zu "
-          "fractures, %s, %s, %s rule%s, %.4g %s)\n",
+          "fractures, %s, %s, %s rule%s, %s)\n",
           f.c_str(), s.name.c_str(), s.resolution,
           static_cast<int>(std::lround(s.height() / s.dx())), r.summary.particles,
           r.summary.boundary_particles, s.dx(), s.wells.size(), s.fractures.size(),
@@ -70,7 +80,7 @@ int check(const std::vector<std::string>& files, std::optional<int> resolution) 
           s.contact == contact_choice::none
               ? ""
               : (std::string(" with ") + to_string(s.contact) + " contact").c_str(),
-          s.rate, to_string(s.rate_unit));
+          loading_text(s).c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "iksph check: %s\n", e.what());
       ++failed;

@@ -250,11 +250,20 @@ void run_writer::write_particles_csv(const particle_frame& f) const {
 }
 
 void run_writer::write_history(const std::vector<history_row>& rows) const {
-  iksph::io::csv_table t({"step", "time_s", "water_pressure_Pa", "damaged", "water", "events",
-                          "kinetic_energy_J_per_m"});
-  for (const auto& r : rows)
-    t.add_row({double(r.step), r.time, r.water_pressure, double(r.damaged), double(r.water),
-               double(r.events), r.kinetic_energy});
+  std::vector<std::string> cols{"step",  "time_s", "water_pressure_Pa",     "damaged",
+                                "water", "events", "kinetic_energy_J_per_m"};
+  const bool volume = scene_.control == control_choice::volume;
+  if (volume)
+    for (const char* c :
+         {"injected_volume_m2", "network_volume_m2", "fluid_volume_m2", "fluid_bulk_modulus_Pa"})
+      cols.emplace_back(c);
+  iksph::io::csv_table t(cols);
+  for (const auto& r : rows) {
+    std::vector<double> row{double(r.step),  r.time,           r.water_pressure, double(r.damaged),
+                            double(r.water), double(r.events), r.kinetic_energy};
+    if (volume) row.insert(row.end(), {r.injected, r.network, r.fluid, r.bulk_modulus});
+    t.add_row(row);
+  }
   t.write(dir_ / files::history);
 }
 
@@ -341,6 +350,21 @@ void run_writer::write_summary(const run_summary& r) const {
   if (s.contact != contact_choice::none)
     root["configuration"].as_table()->insert("residual_friction_angle_deg",
                                              s.residual_friction_angle_deg);
+  if (r.fluid.volume_control) {  // loading.control = "volume" (loading/volume_control.hpp)
+    const auto& f = r.fluid;
+    root.insert("fluid", toml::table{{"control", "volume"},
+                                     {"injection_rate_m2_per_s", s.injection_rate},
+                                     {"bulk_modulus_Pa", s.fluid_bulk_modulus},
+                                     {"bulk_modulus_used_Pa", f.bulk_modulus},
+                                     {"injected_volume_m2", f.injected},
+                                     {"initial_fluid_m2", f.initial_fluid},
+                                     {"network_volume_m2", f.network},
+                                     {"fluid_volume_m2", f.fluid},
+                                     {"cavity_volume_m2", f.cavity},
+                                     {"crack_opening_m2", f.opening},
+                                     {"crack_segments", static_cast<std::int64_t>(f.segments)},
+                                     {"dry_volume_m2", f.network - f.fluid}});
+  }
   std::ostringstream out;
   out << toml::json_formatter{root} << '\n';
   iksph::io::write_file_atomic(dir_ / files::summary, out.str());

@@ -34,6 +34,17 @@ struct history_row {
   std::size_t step = 0;
   double time = 0, water_pressure = 0, kinetic_energy = 0;
   std::size_t damaged = 0, water = 0, events = 0;
+  /// loading.control = "volume": pumped, network and fluid volumes (m^2), the fluid's K used.
+  double injected = 0, network = 0, fluid = 0, bulk_modulus = 0;
+};
+
+/// loading.control = "volume": the fluid balance at the end (summary.json "fluid").
+struct fluid_summary {
+  bool volume_control = false;
+  double injected = 0, network = 0, fluid = 0, cavity = 0, opening = 0;  ///< m^2
+  double initial_fluid = 0;  ///< m^2 at p = 0 when the pump started
+  double bulk_modulus = 0;   ///< Pa, the K of the last step
+  std::size_t segments = 0;
 };
 
 using event_type = iksph::fracture_event<double, 2>;
@@ -53,6 +64,7 @@ struct run_summary {
   mode_report_type modes;
   iksph::mode_options<double> mode_options;
   std::vector<iksph::nf_face_measure<double>> faces;
+  fluid_summary fluid;
 };
 
 /// The names of the files a run writes into its results folder.

@@ -75,6 +75,15 @@ history_row make_history(const Stepper& s) {
     r.water += ps.state[i] == 2;
   }
   r.events = s.events().size();
+  if constexpr (requires { s.policy().fluid_loading.volume; }) {  // control = "volume"
+    const auto& l = s.policy().fluid_loading;
+    if (l.volume_control) {
+      r.injected = l.volume.injected_volume();
+      r.network = l.volume.network_volume();
+      r.fluid = l.volume.fluid_volume();
+      r.bulk_modulus = l.volume.effective_bulk_modulus();
+    }
+  }
   return r;
 }
 
@@ -144,6 +153,17 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
                       : iksph::loading_schedule<>::unit::pascal_per_second;
   sch.initial_pressure = sc.initial_pressure;
   sch.max_pressure = sc.max_pressure;
+  if constexpr (requires { pol.fluid_loading.volume; }) {  // the pump (loading.control)
+    if (sc.control == control_choice::volume) {
+      auto& v = pol.fluid_loading.volume;
+      pol.fluid_loading.volume_control = true;
+      v.balance_steps = sc.balance_steps;
+      v.injection_rate = sc.injection_rate;
+      v.bulk_modulus = sc.fluid_bulk_modulus;
+      v.initial_volume = sc.fluid_initial_volume;
+      v.max_pressure = sc.max_pressure;
+    }
+  }
   if constexpr (iksph::contact_t<Config>::enabled) {  // [method] contact (configurations.hpp)
     pol.contact = Config::pair_rule_entry::make_contact(sc);
     iksph::scene::assign_contact_planes(pol.contact, model, nf_properties_of(sc));
@@ -261,6 +281,18 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
   sum.simulated_time = s.time();
   sum.final_pressure = s.water_pressure();
   sum.stop_reason = reason;
+  if constexpr (requires { s.policy().fluid_loading.volume; }) {
+    const auto& l = s.policy().fluid_loading;
+    if (l.volume_control) {
+      auto& f = sum.fluid;
+      f.volume_control = true;
+      f.injected = l.volume.injected_volume(), f.network = l.volume.network_volume();
+      f.fluid = l.volume.fluid_volume(), f.initial_fluid = l.volume.initial_fluid();
+      f.bulk_modulus = l.volume.effective_bulk_modulus();
+      f.cavity = l.volume.network().cavity, f.opening = l.volume.network().opening;
+      f.segments = l.volume.network().segments;
+    }
+  }
 #if defined(_OPENMP)
   sum.threads = omp_get_max_threads();
 #endif

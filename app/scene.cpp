@@ -401,14 +401,14 @@ scene_spec read_scene(const std::filesystem::path& file) {
   int initial_field_line = 1;
   int boundary_stress_line = 1;
   int contact_line = 1;
-  const std::set<std::string> top = {"scene",     "domain",   "material",  "method",
-                                     "confining", "wells",    "fractures", "loading",
-                                     "run",       "analysis", "output"};
+  const std::set<std::string> top = {"scene",     "domain", "material",  "method",
+                                     "confining", "wells",  "fractures", "loading",
+                                     "fluid",     "run",    "analysis",  "output"};
   for (auto&& [k, v] : root)
     if (!top.count(std::string(k.str())))
       fail(file, static_cast<int>(k.source().begin.line), std::string(k.str()), "unknown key",
-           "the tables scene, domain, material, method, confining, loading, run, analysis, "
-           "output and the arrays of tables wells, fractures");
+           "the tables scene, domain, material, method, confining, loading, fluid, run, "
+           "analysis, output and the arrays of tables wells, fractures");
 
   {  // [scene]
     const toml::table* t = sub_table(file, root, "scene", false, "a table [scene]");
@@ -674,10 +674,31 @@ scene_spec read_scene(const std::filesystem::path& file) {
     table_reader r(file, t, "loading", table_line(t));
     s.balance_steps =
         static_cast<std::size_t>(r.integer("balance_steps", 0, 100000000, "steps", 3000));
-    s.rate_unit = r.choice("rate_unit", {"Pa/step", "Pa/s"}, "Pa/step") == "Pa/step"
-                      ? rate_unit_choice::pascal_per_step
-                      : rate_unit_choice::pascal_per_second;
-    s.rate = r.number("rate", non_negative(to_string(s.rate_unit), 1e12));
+    s.control = r.choice("control", {"pressure", "volume"}, "pressure") == "volume"
+                    ? control_choice::volume
+                    : control_choice::pressure;
+    const bool volume = s.control == control_choice::volume;
+    auto only_with = [&](const char* key, const char* mode, const char* instead) {
+      if (const toml::node* n = t->get(key))
+        fail(file, line_of(*n), std::string("loading.") + key,
+             std::string("a field of loading.control = \"") + mode + "\"", instead);
+    };
+    if (volume) {
+      if (s.contact == contact_choice::none)
+        fail(file, t->get("control") ? line_of(*t->get("control")) : r.line(), "loading.control",
+             "\"volume\" measures the cracks' opening through the contact model, and "
+             "method.contact is \"none\"",
+             "method.contact = \"coulomb\" with control = \"volume\"");
+      for (const char* key : {"rate", "rate_unit", "initial_pressure"})
+        only_with(key, "pressure", "with control = \"volume\": injection_rate (m^2/s)");
+      s.injection_rate = r.number("injection_rate", non_negative("m^2/s", 1e3));
+    } else {
+      only_with("injection_rate", "volume", "with control = \"pressure\": rate");
+      s.rate_unit = r.choice("rate_unit", {"Pa/step", "Pa/s"}, "Pa/step") == "Pa/step"
+                        ? rate_unit_choice::pascal_per_step
+                        : rate_unit_choice::pascal_per_second;
+      s.rate = r.number("rate", non_negative(to_string(s.rate_unit), 1e12));
+    }
     s.initial_pressure = r.number("initial_pressure", non_negative("Pa", 1e10), 0.0);
     s.max_pressure = r.number("max_pressure", non_negative("Pa", 1e12), 1e12);
     if (s.max_pressure < s.initial_pressure)
@@ -689,6 +710,17 @@ scene_spec read_scene(const std::filesystem::path& file) {
     r.finish();
     // Without an initial stress the confining stress is ramped over half the balance.
     if (!ramp_given && !s.initial_stress) s.ramp_steps = s.balance_steps / 2;
+  }
+  {  // [fluid]: the pumped fluid (loading.control = "volume")
+    const toml::table* t = sub_table(file, root, "fluid", false, "a table [fluid]");
+    if (t && s.control != control_choice::volume)
+      fail(file, table_line(t), "fluid",
+           "the fluid's properties are used only with loading.control = \"volume\"",
+           "remove [fluid], or set loading.control = \"volume\"");
+    table_reader r(file, t, "fluid", table_line(t));
+    s.fluid_bulk_modulus = r.number("bulk_modulus", positive("Pa", 1e12), 2.2e9);
+    s.fluid_initial_volume = r.number("initial_volume", non_negative("m^2", 1e3), 0.0);
+    r.finish();
   }
   {  // [run]
     const toml::table* t = sub_table(file, root, "run", true, "a table [run]");

@@ -42,6 +42,9 @@ enum class initial_field_choice { uniform, kirsch };
 enum class well_layout_choice { lattice, rings };
 /// confining.boundary_stress.
 enum class boundary_stress_choice { far_field, kirsch };
+/// How the fluid is driven: the paper's prescribed pressure, or a pump
+/// (loading/volume_control.hpp).
+enum class control_choice { pressure, volume };
 
 /// A 2D point, m.
 using point = std::array<double, 2>;
@@ -129,6 +132,11 @@ struct scene_spec {
   double rate = 0;
   rate_unit_choice rate_unit = rate_unit_choice::pascal_per_step;
   double initial_pressure = 0, max_pressure = 1e12;
+  control_choice control = control_choice::pressure;
+  double injection_rate = 0;  ///< m^2/s, control = volume
+  // [fluid] (control = volume)
+  double fluid_bulk_modulus = 2.2e9;  ///< Pa
+  double fluid_initial_volume = 0;    ///< m^2 the stepper does not measure (a notch)
   // [run]
   std::size_t max_steps = 0;
   bool stop_at_nf_initiation = true;

@@ -7,7 +7,9 @@ Per results folder (written by `iksph run`), into that folder:
                             paper's Figs. 8, 10, 12);
   max_principal_stress.png  the maximum principal stress field (tension positive, MPa; a
                             diverging map centred at zero);
-  pressure_history.png      water pressure against step, with the characteristic loads.
+  pressure_history.png      water pressure against step, with the characteristic loads;
+  volumes.png               under volume control: the pumped volume, the network's and the
+                            fluid's growth since the pump started.
 Per series (e.g. A1-A4), with --chart FILE: the characteristic loads (HF initiation,
 approaching, NF initiation) against the series variable (as the paper's Figs. 9, 11, 13),
 read from each folder's summary.json (scene.series_value, scene.series_variable).
@@ -164,6 +166,22 @@ def plot_run(folder):
     ax.grid(alpha=0.3)
     fig.tight_layout()
     written.append(save(fig, os.path.join(folder, "pressure_history.png")))
+
+    if "injected_volume_m2" in (hist.dtype.names or ()):  # loading.control = "volume" (docs/fluid.md)
+        fig, ax = plt.subplots(figsize=(6.4, 4.0))
+        cavity = summary.get("fluid", {}).get("initial_fluid_m2", 0.0)
+        ax.plot(hist["step"], hist["injected_volume_m2"] * 1e6, "b-", lw=1, label="pumped")
+        ax.plot(hist["step"], (hist["network_volume_m2"] - cavity) * 1e6, "k--", lw=1,
+                label="network growth (cavity + cracks - start)")
+        ax.plot(hist["step"], (hist["fluid_volume_m2"] - cavity) * 1e6, "r:", lw=1.2,
+                label="fluid volume growth")
+        ax.set_xlabel("step")
+        ax.set_ylabel("volume (mm^2 per m of thickness)")
+        ax.set_title(f"{sc['name']}: the pump's fluid balance", fontsize=9)
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        written.append(save(fig, os.path.join(folder, "volumes.png")))
     return written
 
 

@@ -201,6 +201,25 @@ if(IKSPH_APP_BUILT_ALL AND _py_json)
     set_tests_properties(app/modes_${_name} PROPERTIES LABELS app
       FIXTURES_REQUIRED iksph_app_${_name})
   endforeach()
+  # A pump instead of the prescribed pressure (loading.control = "volume", issue #17): the run,
+  # then check_volume.py on its pressure history and summary.json "fluid".
+  set(_dir "${CMAKE_CURRENT_BINARY_DIR}/volume_control")
+  add_test(NAME app/run_volume_control
+    COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
+            $<TARGET_FILE:iksph_app> run "${CMAKE_CURRENT_SOURCE_DIR}/volume_control.toml"
+            --quiet --output "${_dir}")
+  set_tests_properties(app/run_volume_control PROPERTIES LABELS app
+    FIXTURES_SETUP iksph_app_volume PASS_REGULAR_EXPRESSION "volume_control: [0-9]+ steps")
+  add_test(NAME app/volume_control
+    COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_volume.py" "${_dir}" 5.0e-2)
+  set_tests_properties(app/volume_control PROPERTIES LABELS app
+    FIXTURES_REQUIRED iksph_app_volume)
+  if(_py_mpl)  # its pictures include the pump's balance (volumes.png)
+    add_test(NAME app/plot_volume
+      COMMAND "${_py_mpl}" "${_root}/scripts/plot_run.py" "${_dir}")
+    set_tests_properties(app/plot_volume PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_volume
+      PASS_REGULAR_EXPRESSION "volumes\\.png")
+  endif()
   # scripts/mode_table.py tabulates that run's two natural fractures.
   add_test(NAME app/mode_table
     COMMAND "${_py_json}" "${_root}/scripts/mode_table.py"

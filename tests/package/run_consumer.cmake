@@ -55,6 +55,7 @@ if(MODE STREQUAL "find_package")
   _iksph_step("configure iksph" "${CMAKE_COMMAND}" -S "${IKSPH_SOURCE_DIR}" -B "${WORK_DIR}/iksph"
     ${_common_args}
     -DIKSPH_BUILD_TESTS=OFF -DIKSPH_BUILD_BENCHMARKS=OFF -DIKSPH_BUILD_EXAMPLES=OFF
+    -DIKSPH_BUILD_APP=OFF  # the library is what a consumer finds; the app has its own tests
     -DIKSPH_INSTALL=ON "-DCMAKE_INSTALL_PREFIX=${_prefix}")
   _iksph_step("build iksph" "${CMAKE_COMMAND}" --build "${WORK_DIR}/iksph" --config ${_config})
   _iksph_step("install iksph" "${CMAKE_COMMAND}" --install "${WORK_DIR}/iksph" --config ${_config}

@@ -230,6 +230,10 @@ struct coulomb_contact {
     return n.dot(s * n) + p > 0;
   }
   [[nodiscard]] bool is_open(std::size_t i) const { return open_[i] != 0; }
+  /// Particle i fills a set-up cavity (set_cavity): a well's water.
+  [[nodiscard]] bool is_cavity(std::size_t i) const {
+    return kind_[i] == static_cast<std::uint8_t>(plane_kind::cavity);
+  }
   /// Records that failed particle i opened or closed.
   void set_open(std::size_t i, bool open) { open_[i] = open ? 1 : 0; }
   /// An open crack may close again (the stepper closes it when its faces come back); a cavity

@@ -131,6 +131,11 @@ struct engine {
   std::vector<std::uint8_t> opening, widened;
   std::vector<std::int64_t> partner_plus, partner_minus;
   std::vector<scalar_type> separation;
+  /// Volume-controlled loading (core/network_volume.hpp): the wall of the set-up cavity (a
+  /// well), the cavity's centre and the wall's mean distance from it at set-up, m.
+  std::vector<index_type> cavity_wall;
+  vector_type cavity_centre = vector_type::Zero();
+  scalar_type cavity_radius0 = 0;
 
   /// Calls f(term) for every enabled pair term, in order.
   template <class F>

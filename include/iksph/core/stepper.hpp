@@ -16,6 +16,7 @@
 #include "iksph/base/state.hpp"
 #include "iksph/core/contact_pass.hpp"
 #include "iksph/core/engine.hpp"
+#include "iksph/core/network_volume.hpp"
 #include "iksph/core/passes.hpp"
 
 namespace iksph {
@@ -130,6 +131,16 @@ class stepper {
       for (std::size_t i = 0; i < nr; ++i)
         if (e.frozen(i)) detail::contact_find_partners(e, i);
     }
+    if constexpr (NetworkFluidLoading<fluid_loading_type>) {
+      static_assert(engine_type::has_contact,
+                    "stepper: a volume-controlled fluid loading (NetworkFluidLoading, "
+                    "loading/volume_control.hpp) needs Config::contact: the cracks' apertures are "
+                    "the separations of the contact model's face partners");
+      if (measures_network(e.pol.fluid_loading)) {
+        detail::network_setup(e);
+        update_fluid(0);
+      }
+    }
     if constexpr (engine_type::has_states) {
       for (std::size_t i = 0; i < nr; ++i)
         if (e.frozen(i)) engine_type::tracker_type::clear_failed(e.ps, i);
@@ -200,7 +211,7 @@ class stepper {
     }
     e.cache.valid = false;
     e.t += dt;
-    e.pol.fluid_loading.update(e.step + 1, e.t);
+    update_fluid(e.step + 1);
     apply_boundary();
     if (moved2 > e.skin_half2) {
       rebuild_neighbours();
@@ -382,6 +393,15 @@ class stepper {
   }
 
   void apply_boundary() { e_.pol.boundary.apply(e_.ps, e_.ws.l, e_.t, e_.step); }
+  /// The fluid loading at step n: with the measured network for a volume-controlled model.
+  void update_fluid(std::size_t n) {
+    if constexpr (NetworkFluidLoading<fluid_loading_type>)
+      if (measures_network(e_.pol.fluid_loading)) {
+        e_.pol.fluid_loading.update(n, e_.t, detail::measure_network(e_));
+        return;
+      }
+    e_.pol.fluid_loading.update(n, e_.t);
+  }
 
   void rebuild_neighbours() {
     auto& e = e_;
