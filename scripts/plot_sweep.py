@@ -12,8 +12,8 @@ Writes into SWEEP_DIR (each to a temporary name, then renamed):
                   one-axis sweep; one panel per combination of the other axes).
 `iksph sweep` runs this script itself unless given --no-plots."""
 import csv
-import itertools
 import json
+import math
 import os
 import sys
 from pathlib import Path
@@ -58,6 +58,15 @@ def value_key(text):
     return (0, v, "") if v is not None else (1, 0.0, text)
 
 
+def tick(text):
+    """An axis value as a tick label: large and small numbers in engineering form (15e6)."""
+    v = as_number(text)
+    if v is None or v == 0 or 1e-3 <= abs(v) < 1e4:
+        return text
+    e = 3 * int(math.floor(math.log10(abs(v)) / 3))
+    return f"{v / 10 ** e:g}e{e}"
+
+
 def axis_label(axis):
     return " = ".join(axis["fields"]) if len(axis["fields"]) > 1 else axis["fields"][0]
 
@@ -79,12 +88,12 @@ def plot_loads(rows, axes, out):
             if not pts:
                 continue
             drawn = True
-            label = name if a1 is None else f"{name}, {a1} = {g}"
+            label = name if a1 is None else f"{name}, {a1} = {tick(g)}"
             ax.plot([p[0] for p in pts], [p[1] for p in pts], marker=marker,
                     color=colours[gi % len(colours)],
                     linestyle=["-", "--", ":"][[c for c, _, _ in LOADS].index(col)], label=label)
     if not numeric:
-        ax.set_xticks(range(len(xs)), xs)
+        ax.set_xticks(range(len(xs)), [tick(x) for x in xs])
     ax.set_xlabel(axis_label(axes[0]))
     ax.set_ylabel("water pressure (MPa)")
     ax.set_title("characteristic loads")
@@ -128,8 +137,8 @@ def plot_regimes(rows, axes, out):
                     color="white" if regime in ("failed", "crossed", "arrested") else "black")
         ax.set_xlim(-0.5, len(xs) - 0.5)
         ax.set_ylim(-0.5, len(ys) - 0.5)
-        ax.set_xticks(range(len(xs)), xs, fontsize=8)
-        ax.set_yticks(range(len(ys)), ys if a1 else [], fontsize=8)
+        ax.set_xticks(range(len(xs)), [tick(x) for x in xs], fontsize=8)
+        ax.set_yticks(range(len(ys)), [tick(y) for y in ys] if a1 else [], fontsize=8)
         ax.set_xlabel(axis_label(axes[0]))
         if a1:
             ax.set_ylabel(axis_label(axes[1]))
