@@ -7,6 +7,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "iksph/loading/cubic_law_loading.hpp"
 #include "iksph/loading/two_phase_loading.hpp"
 #include "iksph/loading/volume_control.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
@@ -54,38 +55,65 @@ static_assert(iksph::ArtificialStress<switchable_artificial_stress>);
 /// measures no network (`measures_network()` false) and every step is the schedule's.
 struct switchable_fluid_loading : iksph::two_phase_loading<double> {
   iksph::volume_controlled_loading<double> volume;
+  iksph::cubic_law_loading<double> flow;  ///< `[fluid] flow = "cubic_law"`
   bool volume_control = false;
+  bool cubic_law = false;  ///< with volume_control: the flow model instead of instant flow
+  static constexpr bool wants_topology = true;
 
   [[nodiscard]] bool measures_network() const noexcept { return volume_control; }
+  [[nodiscard]] bool measures_topology() const noexcept { return volume_control && cubic_law; }
   void update(std::size_t n, double t) { iksph::two_phase_loading<double>::update(n, t); }
   void update(std::size_t n, double t, const iksph::fluid_network<double>& net) {
-    if (volume_control)
-      volume.update(n, t, net);
-    else
+    if (!volume_control)
       iksph::two_phase_loading<double>::update(n, t);
+    else if (cubic_law)
+      flow.update(n, t, net);
+    else
+      volume.update(n, t, net);
   }
   [[nodiscard]] double pressure() const noexcept {
-    return volume_control ? volume.pressure() : iksph::two_phase_loading<double>::pressure();
+    if (!volume_control) return iksph::two_phase_loading<double>::pressure();
+    return cubic_law ? flow.pressure() : volume.pressure();
   }
   template <class Vector>
-  [[nodiscard]] double pressure_at(std::size_t, const Vector&) const noexcept {
-    return pressure();
+  [[nodiscard]] double pressure_at(std::size_t j, const Vector& x) const noexcept {
+    return volume_control && cubic_law ? flow.pressure_at(j, x) : pressure();
   }
   void validate() const {
-    if (volume_control)
-      volume.validate();
-    else
+    if (!volume_control)
       iksph::two_phase_loading<double>::validate();
+    else if (cubic_law)
+      flow.validate();
+    else
+      volume.validate();
   }
   template <class V>
   void fields(V& v) {
     iksph::two_phase_loading<double>::fields(v);
     volume.fields(v);
+    flow.fields(v);
   }
   template <class V>
   void fields(V& v) const {
     iksph::two_phase_loading<double>::fields(v);
     volume.fields(v);
+    flow.fields(v);
+  }
+  /// What pressure_history.csv and summary.json report of the pump (either model).
+  [[nodiscard]] double injected_volume() const noexcept {
+    return cubic_law ? flow.injected_volume() : volume.injected_volume();
+  }
+  [[nodiscard]] double network_volume() const noexcept {
+    return cubic_law ? flow.network_volume() : volume.network_volume();
+  }
+  [[nodiscard]] double fluid_volume() const noexcept {
+    return cubic_law ? flow.fluid_volume() : volume.fluid_volume();
+  }
+  [[nodiscard]] double bulk_modulus_used() const noexcept {
+    return cubic_law ? flow.min_bulk_modulus() : volume.effective_bulk_modulus();
+  }
+  [[nodiscard]] const iksph::fluid_network<double>& network() const noexcept {
+    return cubic_law ? flow.network() : volume.network();
   }
 };
 static_assert(iksph::NetworkFluidLoading<switchable_fluid_loading>);

@@ -364,6 +364,14 @@ void run_writer::write_summary(const run_summary& r) const {
                                      {"crack_opening_m2", f.opening},
                                      {"crack_segments", static_cast<std::int64_t>(f.segments)},
                                      {"dry_volume_m2", f.network - f.fluid}});
+    auto& fl = *root["fluid"].as_table();
+    fl.insert("flow", f.cubic_law ? "cubic_law" : "instant");
+    if (f.cubic_law) {
+      fl.insert("viscosity_Pa_s", s.fluid_viscosity);
+      fl.insert("min_aperture_m", s.fluid_min_aperture);
+      fl.insert("mass_balance_error", f.mass_balance_error);
+      fl.insert("part_filled_nodes", static_cast<std::int64_t>(f.part_filled));
+    }
   }
   std::ostringstream out;
   out << toml::json_formatter{root} << '\n';

@@ -45,6 +45,9 @@ struct fluid_summary {
   double initial_fluid = 0;  ///< m^2 at p = 0 when the pump started
   double bulk_modulus = 0;   ///< Pa, the K of the last step
   std::size_t segments = 0;
+  bool cubic_law = false;         ///< fluid.flow = "cubic_law"
+  double mass_balance_error = 0;  ///< |V_injected - content gained| / V_injected (cubic law)
+  std::size_t part_filled = 0;    ///< nodes dry at p = 0 at the end (cubic law)
 };
 
 using event_type = iksph::fracture_event<double, 2>;

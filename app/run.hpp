@@ -78,10 +78,10 @@ history_row make_history(const Stepper& s) {
   if constexpr (requires { s.policy().fluid_loading.volume; }) {  // control = "volume"
     const auto& l = s.policy().fluid_loading;
     if (l.volume_control) {
-      r.injected = l.volume.injected_volume();
-      r.network = l.volume.network_volume();
-      r.fluid = l.volume.fluid_volume();
-      r.bulk_modulus = l.volume.effective_bulk_modulus();
+      r.injected = l.injected_volume();
+      r.network = l.network_volume();
+      r.fluid = l.fluid_volume();
+      r.bulk_modulus = l.bulk_modulus_used();
     }
   }
   return r;
@@ -162,6 +162,16 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
       v.bulk_modulus = sc.fluid_bulk_modulus;
       v.initial_volume = sc.fluid_initial_volume;
       v.max_pressure = sc.max_pressure;
+      if (sc.fluid_flow == flow_choice::cubic_law) {  // [fluid] flow = "cubic_law"
+        auto& f = pol.fluid_loading.flow;
+        pol.fluid_loading.cubic_law = true;
+        f.balance_steps = sc.balance_steps;
+        f.injection_rate = sc.injection_rate;
+        f.bulk_modulus = sc.fluid_bulk_modulus;
+        f.viscosity = sc.fluid_viscosity;
+        f.min_aperture = sc.fluid_min_aperture;
+        f.max_pressure = sc.max_pressure;
+      }
     }
   }
   if constexpr (iksph::contact_t<Config>::enabled) {  // [method] contact (configurations.hpp)
@@ -286,11 +296,15 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
     if (l.volume_control) {
       auto& f = sum.fluid;
       f.volume_control = true;
-      f.injected = l.volume.injected_volume(), f.network = l.volume.network_volume();
-      f.fluid = l.volume.fluid_volume(), f.initial_fluid = l.volume.initial_fluid();
-      f.bulk_modulus = l.volume.effective_bulk_modulus();
-      f.cavity = l.volume.network().cavity, f.opening = l.volume.network().opening;
-      f.segments = l.volume.network().segments;
+      f.injected = l.injected_volume(), f.network = l.network_volume();
+      f.fluid = l.fluid_volume();
+      f.initial_fluid = l.cubic_law ? l.flow.initial_content() : l.volume.initial_fluid();
+      f.bulk_modulus = l.bulk_modulus_used();
+      f.cavity = l.network().cavity, f.opening = l.network().opening;
+      f.segments = l.network().segments;
+      f.cubic_law = l.cubic_law;
+      f.mass_balance_error = l.cubic_law ? l.flow.mass_balance_error() : 0.0;
+      f.part_filled = l.cubic_law ? l.flow.part_filled_nodes() : 0;
     }
   }
 #if defined(_OPENMP)

@@ -720,6 +720,17 @@ scene_spec read_scene(const std::filesystem::path& file) {
     table_reader r(file, t, "fluid", table_line(t));
     s.fluid_bulk_modulus = r.number("bulk_modulus", positive("Pa", 1e12), 2.2e9);
     s.fluid_initial_volume = r.number("initial_volume", non_negative("m^2", 1e3), 0.0);
+    s.fluid_flow = r.choice("flow", {"instant", "cubic_law"}, "instant") == "cubic_law"
+                       ? flow_choice::cubic_law
+                       : flow_choice::instant;
+    s.fluid_viscosity = r.number("viscosity", positive("Pa s", 1e6), 1e-3);
+    s.fluid_min_aperture = r.number("min_aperture", positive("m", 1e-2), 1e-6);
+    if (s.fluid_flow == flow_choice::cubic_law && s.fluid_initial_volume > 0)
+      fail(file, t->get("initial_volume") ? line_of(*t->get("initial_volume")) : r.line(),
+           "fluid.initial_volume",
+           "a field of fluid.flow = \"instant\" (with cubic_law every node's volume is measured, "
+           "at least fluid.min_aperture times its face)",
+           "remove fluid.initial_volume, or set fluid.min_aperture");
     r.finish();
   }
   {  // [run]

@@ -45,6 +45,8 @@ enum class boundary_stress_choice { far_field, kirsch };
 /// How the fluid is driven: the paper's prescribed pressure, or a pump
 /// (loading/volume_control.hpp).
 enum class control_choice { pressure, volume };
+/// `[fluid] flow`: one pressure in the whole network, or cubic-law flow between water particles.
+enum class flow_choice { instant, cubic_law };
 
 /// A 2D point, m.
 using point = std::array<double, 2>;
@@ -137,6 +139,9 @@ struct scene_spec {
   // [fluid] (control = volume)
   double fluid_bulk_modulus = 2.2e9;  ///< Pa
   double fluid_initial_volume = 0;    ///< m^2 the stepper does not measure (a notch)
+  flow_choice fluid_flow = flow_choice::instant;
+  double fluid_viscosity = 1e-3;     ///< Pa s (flow = cubic_law)
+  double fluid_min_aperture = 1e-6;  ///< m, residual hydraulic aperture (flow = cubic_law)
   // [run]
   std::size_t max_steps = 0;
   bool stop_at_nf_initiation = true;

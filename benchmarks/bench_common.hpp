@@ -24,9 +24,13 @@
 #include "iksph/base/neighbour_list.hpp"
 #include "iksph/boundary/stress_layer.hpp"
 #include "iksph/core/stepper.hpp"
+#include "iksph/loading/cubic_law_loading.hpp"
+#include "iksph/loading/volume_control.hpp"
 #include "iksph/presets/elastic_solid.hpp"
+#include "iksph/presets/hydrofrac.hpp"
 #include "iksph/presets/two_phase_iksph.hpp"
 #include "iksph/scene/block.hpp"
+#include "iksph/scene/contact_planes.hpp"
 #include "iksph/scene/hfnf_model.hpp"
 
 namespace bench {
@@ -77,6 +81,16 @@ inline void step_counters(benchmark::State& state, std::size_t particles, std::s
 /// The stepper's configuration of the paper's method (presets::two_phase_iksph<2>).
 using full_2p = iksph::presets::two_phase_iksph<2>;
 
+/// presets::hydrofrac<2> (moving ghosts, Coulomb contact; the paper's schedule), and the same with
+/// the pump: instant flow (volume_controlled_loading) and cubic-law flow (cubic_law_loading).
+using hydrofrac_2p = iksph::presets::hydrofrac<2>;
+struct pumped_2p : iksph::presets::hydrofrac<2> {
+  using fluid_loading = iksph::volume_controlled_loading<double>;
+};
+struct flowing_2p : iksph::presets::hydrofrac<2> {
+  using fluid_loading = iksph::cubic_law_loading<double>;
+};
+
 /// Elastic only on the same particles and confining layer: no fracture, no water, no viscosity,
 /// linear EOS (presets::elastic_solid<2> with a stress layer).
 struct elastic_confined : iksph::presets::elastic_solid<2> {
@@ -110,15 +124,24 @@ iksph::stepper<Config> paper_model(int cells) {
   typename st::policies pol{kernel, eos, typename Config::stress_model(rock.shear_modulus()),
                             typename Config::integrator(0.3)};
   pol.boundary = model.boundary;
+  const double pi = 3.14159265358979323846;
   if constexpr (requires { pol.fluid_loading.schedule; }) {
-    const double pi = 3.14159265358979323846;
     pol.fracture = typename Config::fracture(25e6, 45 * pi / 180, 25.5e6);
     pol.fluid_loading.schedule.balance_steps = 0;
     pol.fluid_loading.schedule.rate = 0;
     pol.fluid_loading.schedule.initial_pressure = 20e6;
+  } else if constexpr (requires { pol.fluid_loading.injection_rate; }) {
+    // A pump (volume control, instant or cubic-law flow) with contact: the network is measured
+    // (and the flow solved) every step; Q = 0, so the pressure stays 0 and the timing steady.
+    pol.fracture = typename Config::fracture(25e6, 45 * pi / 180, 25.5e6);
+    pol.fluid_loading.balance_steps = 0;
+    pol.fluid_loading.injection_rate = 0;
   } else {
     std::fill(model.particles.state.begin(), model.particles.state.end(), std::uint8_t(0));
   }
+  if constexpr (iksph::contact_t<Config>::enabled)  // the NFs as open slots (friction 0.6)
+    iksph::scene::assign_contact_planes(pol.contact, model,
+                                        {iksph::scene::natural_fracture_properties<double>{}});
   return st(std::move(model.particles), pol);
 }
 

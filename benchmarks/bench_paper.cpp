@@ -47,6 +47,19 @@ void bm_paper(benchmark::State& state, int cells, int threads) {
       benchmark::RegisterBenchmark(name, bm_paper<bench::full_2p>, cells, threads)
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
+      // presets::hydrofrac and its pump (issue #17: the flow's cost, at most 1.3x the paper's).
+      std::snprintf(name, sizeof name, "BM_paper/hydrofrac/%d/threads:%d", cells, threads);
+      benchmark::RegisterBenchmark(name, bm_paper<bench::hydrofrac_2p>, cells, threads)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+      std::snprintf(name, sizeof name, "BM_paper/pumped/%d/threads:%d", cells, threads);
+      benchmark::RegisterBenchmark(name, bm_paper<bench::pumped_2p>, cells, threads)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+      std::snprintf(name, sizeof name, "BM_paper/flow/%d/threads:%d", cells, threads);
+      benchmark::RegisterBenchmark(name, bm_paper<bench::flowing_2p>, cells, threads)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
       std::snprintf(name, sizeof name, "BM_paper/elastic/%d/threads:%d", cells, threads);
       benchmark::RegisterBenchmark(name, bm_paper<bench::elastic_confined>, cells, threads)
           ->UseRealTime()

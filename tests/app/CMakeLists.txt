@@ -214,6 +214,18 @@ if(IKSPH_APP_BUILT_ALL AND _py_json)
     COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_volume.py" "${_dir}" 5.0e-2)
   set_tests_properties(app/volume_control PROPERTIES LABELS app
     FIXTURES_REQUIRED iksph_app_volume)
+  # The same pump with cubic-law flow ([fluid] flow = "cubic_law").
+  set(_fdir "${CMAKE_CURRENT_BINARY_DIR}/flow_control")
+  add_test(NAME app/run_flow_control
+    COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
+            $<TARGET_FILE:iksph_app> run "${CMAKE_CURRENT_SOURCE_DIR}/flow_control.toml"
+            --quiet --output "${_fdir}")
+  set_tests_properties(app/run_flow_control PROPERTIES LABELS app
+    FIXTURES_SETUP iksph_app_flow PASS_REGULAR_EXPRESSION "flow_control: [0-9]+ steps")
+  add_test(NAME app/flow_control
+    COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_volume.py" "${_fdir}" 5.0e-2
+            cubic_law)
+  set_tests_properties(app/flow_control PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_flow)
   if(_py_mpl)  # its pictures include the pump's balance (volumes.png)
     add_test(NAME app/plot_volume
       COMMAND "${_py_mpl}" "${_root}/scripts/plot_run.py" "${_dir}")

@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
 """The app under volume control (issue #17 item 1; docs/fluid.md).
 
-    check_volume.py RESULTS_DIR INJECTION_RATE
+    check_volume.py RESULTS_DIR INJECTION_RATE [cubic_law]
 
 Reads the run of tests/app/volume_control.toml: pressure_history.csv must carry the pumped,
 network and fluid volumes and the fluid bulk modulus used; the pumped volume grows as
 Q (t - t_pump) (within 0.5% at the end: the sampled rows bracket the pump's start by a step);
 the fluid never occupies more than the network (it is full, or dry at p = 0); the pump raised the
 pressure above 1 MPa and, once the rock broke, the pressure fell below 0.9 of its maximum as the
-crack grew; summary.json's "fluid" block agrees with the last row. Exit status 0 when
-all of it holds (standard library only)."""
+crack grew; summary.json's "fluid" block agrees with the last row. With `cubic_law` (the run of
+tests/app/flow_control.toml, [fluid] flow = "cubic_law"): summary.json says so, and the flow's
+content balance |V_injected - content gained| / V_injected is below 1e-9. Exit status 0 when all
+of it holds (standard library only)."""
 import csv
 import json
 import sys
@@ -22,10 +24,11 @@ def fail(msg):
 
 
 def main(argv):
-    if len(argv) != 3:
+    if len(argv) not in (3, 4) or (len(argv) == 4 and argv[3] != "cubic_law"):
         print(__doc__, file=sys.stderr)
         return 2
     d, q = Path(argv[1]), float(argv[2])
+    cubic_law = len(argv) == 4
     rows = list(csv.DictReader((d / "pressure_history.csv").read_text().splitlines()))
     for c in ("injected_volume_m2", "network_volume_m2", "fluid_volume_m2", "fluid_bulk_modulus_Pa"):
         if c not in rows[0]:
@@ -58,13 +61,19 @@ def main(argv):
         fail("summary.json has no 'fluid' block with control 'volume'")
     if abs(fl["injected_volume_m2"] / got - 1) > 1e-9:
         fail(f"summary.json injected {fl['injected_volume_m2']} != the last row's {got}")
+    if fl.get("flow") != ("cubic_law" if cubic_law else "instant"):
+        fail(f"summary.json fluid.flow is {fl.get('flow')!r}")
+    if cubic_law and not fl["mass_balance_error"] < 1e-9:
+        fail(f"the flow's content balance is off by {fl['mass_balance_error']:.3g}")
     if not 0 < fl["bulk_modulus_used_Pa"] <= fl["bulk_modulus_Pa"]:
         fail(f"bulk modulus used {fl['bulk_modulus_used_Pa']} outside (0, {fl['bulk_modulus_Pa']}]")
     print(f"check_volume: pumped {got:.4g} m^2 (Q (t - t_pump) {expect:.4g}); network "
           f"{fl['network_volume_m2']:.4g} m^2 (cavity {fl['cavity_volume_m2']:.4g}, crack opening "
           f"{fl['crack_opening_m2']:.4g} over {fl['crack_segments']} segments); p max "
           f"{pmax / 1e6:.2f} MPa, final {s['final_water_pressure_Pa'] / 1e6:.2f} MPa; K used "
-          f"{fl['bulk_modulus_used_Pa']:.3g} Pa; {s['events']} failures; stop {s['stop_reason']}")
+          f"{fl['bulk_modulus_used_Pa']:.3g} Pa; {s['events']} failures; stop {s['stop_reason']}"
+          + (f"; flow content balance {fl['mass_balance_error']:.2g}, {fl['part_filled_nodes']} "
+             f"dry nodes" if cubic_law else ""))
     return 0
 
 

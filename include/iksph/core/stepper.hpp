@@ -397,7 +397,10 @@ class stepper {
   void update_fluid(std::size_t n) {
     if constexpr (NetworkFluidLoading<fluid_loading_type>)
       if (measures_network(e_.pol.fluid_loading)) {
-        e_.pol.fluid_loading.update(n, e_.t, detail::measure_network(e_));
+        auto net = detail::measure_network(e_);
+        if constexpr (wants_topology<fluid_loading_type>())
+          if (measures_topology(e_.pol.fluid_loading)) detail::measure_topology(e_, net);
+        e_.pol.fluid_loading.update(n, e_.t, net);
         return;
       }
     e_.pol.fluid_loading.update(n, e_.t);

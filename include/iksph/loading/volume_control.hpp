@@ -8,12 +8,35 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "iksph/loading/concept.hpp"
 
 namespace iksph {
+
+/// The fluid network as a graph, for a flow model (loading/cubic_law_loading.hpp; the stepper fills
+/// it only for a model with `wants_topology`). A node is a crack segment (the distinct face-partner
+/// pair of one or two open water particles, its aperture their separation's growth since set-up),
+/// a water particle without partners or closed (aperture 0), or the well (all cavity particles).
+/// Nodes whose particles are within 1.5 spacings are linked, at the particles' nearest distance.
+template <std::floating_point Scalar = double>
+struct fluid_topology {
+  struct link {
+    std::uint32_t a, b;  ///< nodes, a < b
+    Scalar distance;     ///< m
+  };
+  std::vector<index_type> particle;    ///< the water particles, ascending
+  std::vector<std::uint32_t> node_of;  ///< the node of each of `particle`
+  std::vector<Scalar> aperture;        ///< per node, m (the well: its diameter)
+  std::vector<Scalar> storage_length;  ///< per node: volume / aperture, m (3D: m^2)
+  std::vector<std::uint32_t> faces;    ///< per node: the solid particles it pushes on
+  std::vector<link> links;
+  std::int64_t cavity = -1;  ///< the well's node (-1: none)
+  [[nodiscard]] std::size_t nodes() const noexcept { return aperture.size(); }
+};
 
 /// The fluid network's volume as the stepper measured it (m^2 per unit thickness in 2D, m^3 in
 /// 3D): the cavities (a well's water, its current size from the wall) and the opening of the
@@ -27,8 +50,9 @@ struct fluid_network {
   /// inertia per face length, rho dx (2D) or rho dx (3D: per face area, rho dx): what bounds the
   /// fluid stiffness an explicit step can carry.
   std::size_t faces = 0;
-  Scalar face_area = 0;     ///< their face length (2D, m) or area (3D, m^2)
-  Scalar face_inertia = 0;  ///< rho dx, kg/m^2
+  Scalar face_area = 0;             ///< their face length (2D, m) or area (3D, m^2)
+  Scalar face_inertia = 0;          ///< rho dx, kg/m^2
+  fluid_topology<Scalar> topology;  ///< for a flow model only (empty otherwise)
   [[nodiscard]] Scalar total() const noexcept { return cavity + opening; }
 };
 
@@ -49,6 +73,29 @@ template <NetworkFluidLoading L>
                   { l.measures_network() } -> std::convertible_to<bool>;
                 })
     return l.measures_network();
+  else
+    return true;
+}
+
+/// Whether a network model may want the network as a graph (`L::wants_topology`, a flow model).
+template <class L>
+[[nodiscard]] constexpr bool wants_topology() {
+  if constexpr (requires { L::wants_topology; })
+    return L::wants_topology;
+  else
+    return false;
+}
+
+/// Whether it wants it now: `l.measures_topology()` when the model has it (one that switches
+/// between instant flow and a flow model at run time), else wants_topology<L>().
+template <class L>
+[[nodiscard]] bool measures_topology(const L& l) {
+  if constexpr (!wants_topology<L>())
+    return false;
+  else if constexpr (requires {
+                       { l.measures_topology() } -> std::convertible_to<bool>;
+                     })
+    return l.measures_topology();
   else
     return true;
 }
