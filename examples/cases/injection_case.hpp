@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -23,6 +22,7 @@
 #include "iksph/scene/block.hpp"
 
 #include "crack_case.hpp"
+#include "damped_plate.hpp"
 
 namespace iksph::cases {
 
@@ -117,19 +117,8 @@ injection_result run_injected_crack(const injection_parameters& prm,
     s << w.xx, w.xy, w.xy, w.yy;
     layer.sigma_particle.push_back(ten(s + far));
   }
-  using eos_type = typename Config::eos;
-  const eos_type eos = [&] {
-    if constexpr (std::is_constructible_v<eos_type, double, double>)
-      return eos_type(mat.bulk_modulus(), mat.density);
-    else
-      return eos_type(typename eos_type::parameters{mat.density, mat.bulk_modulus()});
-  }();
-  scene::set_uniform_stress(blk.particles, eos, far, -nu * (cp.sx + cp.sy));
-
-  typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
-                            typename Config::integrator(cp.cfl)};
-  pol.boundary = layer;
-  pol.integrator.set_damping(2 * 3.14159265358979 * mat.s_wave_speed() / (2 * b));
+  auto pol =
+      damped_plate_policies<Config>(blk, kernel, mat, layer, far, -nu * (cp.sx + cp.sy), cp.cfl, b);
   for (std::size_t i = 0; i < blk.particles.n_real; ++i)
     if (blk.particles.state[i] != static_cast<std::uint8_t>(particle_state::intact))
       pol.contact.set_crack_plane(blk.particles.n_real, i, vec(0, 1));

@@ -18,7 +18,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "iksph/analytic/crack.hpp"
@@ -27,6 +26,8 @@
 #include "iksph/core/stepper.hpp"
 #include "iksph/loading/volume_control.hpp"
 #include "iksph/scene/block.hpp"
+
+#include "damped_plate.hpp"
 
 namespace iksph::cases {
 
@@ -199,19 +200,8 @@ kgd_result run_kgd(
   const auto kernel = typename Config::kernel(h);
   const int layers = static_cast<int>(std::ceil(kernel.support() / dx));
   auto layer = scene::add_stress_layer(blk, scene::all_sides, layers, far);
-  using eos_type = typename Config::eos;
-  const eos_type eos = [&] {
-    if constexpr (std::is_constructible_v<eos_type, double, double>)
-      return eos_type(mat.bulk_modulus(), mat.density);
-    else
-      return eos_type(typename eos_type::parameters{mat.density, mat.bulk_modulus()});
-  }();
-  scene::set_uniform_stress(blk.particles, eos, far, -nu * (prm.sigma_H + prm.sigma_h));
-
-  typename st::policies pol{kernel, eos, typename Config::stress_model(mat.shear_modulus()),
-                            typename Config::integrator(prm.cfl)};
-  pol.boundary = layer;
-  pol.integrator.set_damping(2 * pi * mat.s_wave_speed() / (2 * b));
+  auto pol = damped_plate_policies<Config>(blk, kernel, mat, layer, far,
+                                           -nu * (prm.sigma_H + prm.sigma_h), prm.cfl, b);
   for (std::size_t i = 0; i < blk.particles.n_real; ++i)
     if (blk.particles.state[i] != static_cast<std::uint8_t>(particle_state::intact))
       pol.contact.set_crack_plane(blk.particles.n_real, i, vec(0, 1));
