@@ -201,35 +201,32 @@ if(IKSPH_APP_BUILT_ALL AND _py_json)
     set_tests_properties(app/modes_${_name} PROPERTIES LABELS app
       FIXTURES_REQUIRED iksph_app_${_name})
   endforeach()
-  # A pump instead of the prescribed pressure (loading.control = "volume", issue #17): the run,
-  # then check_volume.py on its pressure history and summary.json "fluid".
+  # A pump instead of the prescribed pressure (loading.control = "volume", issue #17), with
+  # instant flow (volume_control.toml) and with cubic-law flow (flow_control.toml): the run, then
+  # check_volume.py on its pressure history and summary.json "fluid".
+  foreach(_pump IN ITEMS volume_control flow_control)
+    set(_pdir "${CMAKE_CURRENT_BINARY_DIR}/${_pump}")
+    set(_flow "")
+    if(_pump STREQUAL "flow_control")
+      set(_flow cubic_law)
+    endif()
+    add_test(NAME app/run_${_pump}
+      COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
+              $<TARGET_FILE:iksph_app> run "${CMAKE_CURRENT_SOURCE_DIR}/${_pump}.toml"
+              --quiet --output "${_pdir}")
+    set_tests_properties(app/run_${_pump} PROPERTIES LABELS app
+      FIXTURES_SETUP iksph_app_${_pump} PASS_REGULAR_EXPRESSION "${_pump}: [0-9]+ steps")
+    add_test(NAME app/${_pump}
+      COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_volume.py" "${_pdir}" 5.0e-2
+              ${_flow})
+    set_tests_properties(app/${_pump} PROPERTIES LABELS app
+      FIXTURES_REQUIRED iksph_app_${_pump})
+  endforeach()
   set(_dir "${CMAKE_CURRENT_BINARY_DIR}/volume_control")
-  add_test(NAME app/run_volume_control
-    COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
-            $<TARGET_FILE:iksph_app> run "${CMAKE_CURRENT_SOURCE_DIR}/volume_control.toml"
-            --quiet --output "${_dir}")
-  set_tests_properties(app/run_volume_control PROPERTIES LABELS app
-    FIXTURES_SETUP iksph_app_volume PASS_REGULAR_EXPRESSION "volume_control: [0-9]+ steps")
-  add_test(NAME app/volume_control
-    COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_volume.py" "${_dir}" 5.0e-2)
-  set_tests_properties(app/volume_control PROPERTIES LABELS app
-    FIXTURES_REQUIRED iksph_app_volume)
-  # The same pump with cubic-law flow ([fluid] flow = "cubic_law").
-  set(_fdir "${CMAKE_CURRENT_BINARY_DIR}/flow_control")
-  add_test(NAME app/run_flow_control
-    COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
-            $<TARGET_FILE:iksph_app> run "${CMAKE_CURRENT_SOURCE_DIR}/flow_control.toml"
-            --quiet --output "${_fdir}")
-  set_tests_properties(app/run_flow_control PROPERTIES LABELS app
-    FIXTURES_SETUP iksph_app_flow PASS_REGULAR_EXPRESSION "flow_control: [0-9]+ steps")
-  add_test(NAME app/flow_control
-    COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_volume.py" "${_fdir}" 5.0e-2
-            cubic_law)
-  set_tests_properties(app/flow_control PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_flow)
   if(_py_mpl)  # its pictures include the pump's balance (volumes.png)
     add_test(NAME app/plot_volume
       COMMAND "${_py_mpl}" "${_root}/scripts/plot_run.py" "${_dir}")
-    set_tests_properties(app/plot_volume PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_volume
+    set_tests_properties(app/plot_volume PROPERTIES LABELS app FIXTURES_REQUIRED iksph_app_volume_control
       PASS_REGULAR_EXPRESSION "volumes\\.png")
   endif()
   # scripts/mode_table.py tabulates that run's two natural fractures.

@@ -162,7 +162,6 @@ struct cubic_law_loading {
   [[nodiscard]] const fluid_network<Scalar>& network() const noexcept { return network_; }
   /// The smallest per-node effective bulk modulus V / (V / K_f + A) of the last step, Pa.
   [[nodiscard]] Scalar min_bulk_modulus() const noexcept { return min_k_; }
-  [[nodiscard]] Scalar particle_pressure(std::size_t j) const noexcept { return pressure_at(j, 0); }
 
   template <class V>
   void fields(V& v) {
