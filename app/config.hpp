@@ -3,6 +3,7 @@
 // artificial stress and damping are run-time parameters of the policies.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <type_traits>
@@ -108,6 +109,13 @@ struct switchable_fluid_loading : iksph::two_phase_loading<double> {
   }
   [[nodiscard]] double fluid_volume() const noexcept {
     return cubic_law ? flow.fluid_volume() : volume.fluid_volume();
+  }
+  /// The water particles the fluid fills: the cubic law's filled_particles(); instant flow:
+  /// `water` while the network is full, else water times fluid / network volume.
+  [[nodiscard]] double wet_particles(std::size_t water) const noexcept {
+    if (cubic_law) return flow.filled_particles();
+    const double v = volume.network_volume();
+    return v > 0 ? double(water) * std::min(1.0, volume.fluid_volume() / v) : double(water);
   }
   [[nodiscard]] double bulk_modulus_used() const noexcept {
     return cubic_law ? flow.min_bulk_modulus() : volume.effective_bulk_modulus();

@@ -254,14 +254,14 @@ void run_writer::write_history(const std::vector<history_row>& rows) const {
                                 "water", "events", "kinetic_energy_J_per_m"};
   const bool volume = scene_.control == control_choice::volume;
   if (volume)
-    for (const char* c :
-         {"injected_volume_m2", "network_volume_m2", "fluid_volume_m2", "fluid_bulk_modulus_Pa"})
+    for (const char* c : {"injected_volume_m2", "network_volume_m2", "fluid_volume_m2",
+                          "fluid_bulk_modulus_Pa", "wet_particles"})
       cols.emplace_back(c);
   iksph::io::csv_table t(cols);
   for (const auto& r : rows) {
     std::vector<double> row{double(r.step),  r.time,           r.water_pressure, double(r.damaged),
                             double(r.water), double(r.events), r.kinetic_energy};
-    if (volume) row.insert(row.end(), {r.injected, r.network, r.fluid, r.bulk_modulus});
+    if (volume) row.insert(row.end(), {r.injected, r.network, r.fluid, r.bulk_modulus, r.wet});
     t.add_row(row);
   }
   t.write(dir_ / files::history);
@@ -371,6 +371,7 @@ void run_writer::write_summary(const run_summary& r) const {
       fl.insert("min_aperture_m", s.fluid_min_aperture);
       fl.insert("mass_balance_error", f.mass_balance_error);
       fl.insert("part_filled_nodes", static_cast<std::int64_t>(f.part_filled));
+      fl.insert("remapped_volume_m2", f.remapped);
     }
   }
   std::ostringstream out;

@@ -36,6 +36,7 @@ struct history_row {
   std::size_t damaged = 0, water = 0, events = 0;
   /// loading.control = "volume": pumped, network and fluid volumes (m^2), the fluid's K used.
   double injected = 0, network = 0, fluid = 0, bulk_modulus = 0;
+  double wet = 0;  ///< the water particles the fluid fills (see switchable_fluid_loading)
 };
 
 /// loading.control = "volume": the fluid balance at the end (summary.json "fluid").
@@ -48,6 +49,7 @@ struct fluid_summary {
   bool cubic_law = false;         ///< fluid.flow = "cubic_law"
   double mass_balance_error = 0;  ///< |V_injected - content gained| / V_injected (cubic law)
   std::size_t part_filled = 0;    ///< nodes dry at p = 0 at the end (cubic law)
+  double remapped = 0;  ///< m^2 moved by the remap of nodes whose members changed (cubic law)
 };
 
 using event_type = iksph::fracture_event<double, 2>;

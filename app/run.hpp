@@ -82,6 +82,7 @@ history_row make_history(const Stepper& s) {
       r.network = l.network_volume();
       r.fluid = l.fluid_volume();
       r.bulk_modulus = l.bulk_modulus_used();
+      r.wet = l.wet_particles(r.water);
     }
   }
   return r;
@@ -305,6 +306,7 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
       f.cubic_law = l.cubic_law;
       f.mass_balance_error = l.cubic_law ? l.flow.mass_balance_error() : 0.0;
       f.part_filled = l.cubic_law ? l.flow.part_filled_nodes() : 0;
+      f.remapped = l.cubic_law ? l.flow.remapped_volume() : 0.0;
     }
   }
 #if defined(_OPENMP)

@@ -23,6 +23,8 @@
 #   app/vtk_reader           reads its PVD/VTU with VTK's own XML reader (python3-vtk9);
 #   app/plot                 scripts/plot_run.py draws its pictures (python3-matplotlib);
 #   app/plot_no_moire        its crack pattern of a 300 x 300 run has a flat rock background;
+#   app/run_A1_pump, app/no_runaway_A1_pump (label "slow") A1 with a pump at 100 x 100: no
+#                            runaway (check_runaway.py; issue #17);
 #   app/breakdown_rings_8, app/breakdown_rings_16 (label "slow"; 8: at the first ring vs P_b(r1),
 #                            16: judged at the wall vs P_b(a))
 #                            breakdown of a ring well (breakdown/*.toml) at a/dx = 8 and 16 against
@@ -262,6 +264,25 @@ if(_py_toml AND IKSPH_APP_BUILT_ALL)
 else()
   message(STATUS "iksph app tests: app/breakdown_rings_* skipped (needs python3 >= 3.11 and "
                  "IKSPH_APP_ALL_CONFIGURATIONS=ON)")
+endif()
+
+# --- No runaway under a pump (issue #17's acceptance) ---------------------------------------------
+# scenes/studies/A1_pump.toml (A1 with a pump and cubic-law flow) at 100 x 100, about 4 min on
+# one thread; check_runaway.py: the water set within 1.5x of the wet particles, the kinetic
+# energy below 1% of the injection work, the three characteristic loads distinct and in order.
+# Label "slow". Not met today (docs/fluid.md, "No runaway"): this test fails until it is.
+if(_py_json)
+  set(_runaway "${CMAKE_CURRENT_BINARY_DIR}/A1_pump")
+  add_test(NAME app/run_A1_pump
+    COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
+            $<TARGET_FILE:iksph_app> run "${_root}/scenes/studies/A1_pump.toml" --resolution 100
+            --quiet --output "${_runaway}")
+  set_tests_properties(app/run_A1_pump PROPERTIES LABELS "app;slow" TIMEOUT 1800
+    FIXTURES_SETUP iksph_app_A1_pump PASS_REGULAR_EXPRESSION "stop: ")
+  add_test(NAME app/no_runaway_A1_pump
+    COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_runaway.py" "${_runaway}")
+  set_tests_properties(app/no_runaway_A1_pump PROPERTIES LABELS "app;slow"
+    FIXTURES_REQUIRED iksph_app_A1_pump)
 endif()
 
 # --- Checkpoint and resume (issue #19 item 1) ---------------------------------------------------

@@ -153,7 +153,8 @@ class state_reader {
 };
 
 inline constexpr char checkpoint_magic[8] = {'I', 'K', 'S', 'P', 'H', 'C', 'K', '1'};
-inline constexpr std::uint32_t checkpoint_version = 2;  // 2: fields in stepper::visit_state order
+// 2: fields in stepper::visit_state order; 3: the cubic-law model's node keys.
+inline constexpr std::uint32_t checkpoint_version = 3;
 
 template <class Config>
 std::uint64_t checkpoint_fingerprint(const stepper<Config>& s) {

@@ -86,7 +86,8 @@ struct cubic_law_loading {
     std::vector<std::uint32_t> members(topo.nodes(), 0);
     if (!topo.particle.empty()) {
       const std::size_t need = std::size_t(topo.particle.back()) + 1;
-      if (content_.size() < need) content_.resize(need, 0), pressure_.resize(need, 0);
+      if (content_.size() < need)
+        content_.resize(need, 0), pressure_.resize(need, 0), node_key_.resize(need, -1);
     }
     for (std::size_t k = 0; k < topo.particle.size(); ++k) {
       g.content[topo.node_of[k]] += content_[topo.particle[k]];
@@ -129,6 +130,7 @@ struct cubic_law_loading {
         min_k_ = std::min(min_k_, v[k] / (v[k] / bulk_modulus + g.storage[k]));
       }
     }
+    remap(topo, g, v, members);
     const auto rep = f.step(g, dt);
     injected_ += rep.inflow;
     part_filled_ = rep.part_filled;
@@ -156,6 +158,12 @@ struct cubic_law_loading {
   [[nodiscard]] Scalar mass_balance_error() const noexcept {
     return injected_ > 0 ? std::abs(injected_ - fluid_gained()) / injected_ : Scalar(0);
   }
+  /// The fluid volume (content) moved by the remap of nodes whose members changed, summed over
+  /// the run, m^2 (see remap).
+  [[nodiscard]] Scalar remapped_volume() const noexcept { return remapped_; }
+  /// The water particles the fluid fills: each node's members times min(1, content / volume),
+  /// summed (the water set less its dry part, the lag).
+  [[nodiscard]] Scalar filled_particles() const noexcept { return filled_; }
   /// Nodes part-filled at p = 0 in the last step (the dry part of the network: the lag).
   [[nodiscard]] std::size_t part_filled_nodes() const noexcept { return part_filled_; }
   /// The network as last measured (cavities, crack opening, segments; not its graph).
@@ -180,8 +188,86 @@ struct cubic_law_loading {
     v("balance_time", s.balance_time), v("last_time", s.last_time_), v("injected", s.injected_);
     v("content0", s.content0_), v("content_total", s.content_total_), v("volume", s.volume_);
     v("source_pressure", s.p_source_), v("min_bulk_modulus", s.min_k_);
-    v("occupied", s.occupied_);
+    v("occupied", s.occupied_), v("filled", s.filled_);
     v("flow_content", s.content_, true), v("flow_pressure", s.pressure_, true);
+    v("flow_node_key", s.node_key_, true), v("remapped", s.remapped_);
+  }
+
+  // Each node's key: (its first member) * 2^20 + its size, so a node whose members changed has
+  // another key.
+  [[nodiscard]] static std::vector<std::int64_t> node_keys(
+      const fluid_topology<Scalar>& topo, const std::vector<std::uint32_t>& members) {
+    std::vector<std::int64_t> key(topo.nodes(), -1);
+    for (std::size_t k = 0; k < topo.particle.size(); ++k) {
+      auto& q = key[topo.node_of[k]];
+      if (q < 0)
+        q = std::int64_t(topo.particle[k]) * (std::int64_t(1) << 20) + members[topo.node_of[k]];
+    }
+    return key;
+  }
+
+  // The fluid belongs to the volume, not to the particles. A node whose members changed (a
+  // particle moved to another face-partner pair, two pairs merged or one split) would otherwise
+  // take its members' equal shares into a volume that need not hold them: the share of an open
+  // pair moved into a closed one is hundreds of MPa there, and the open pair it left is half
+  // empty. So the changed nodes of a connected component pool their fluid; each takes the
+  // content that holds its returning members' mean pressure in its volume (a node of new
+  // particles only stays empty: the lag); what the pool has over or under that goes to or comes
+  // from the component's unchanged nodes in proportion to their compliance V / K_f + A (a uniform
+  // change of their pressure: the flow that would equalise it), or, without any, is shared by
+  // the changed nodes in proportion to their targets. Content is conserved exactly; the volume
+  // moved is `remapped_volume()`.
+  void remap(const fluid_topology<Scalar>& topo, flow_graph<Scalar>& g,
+             const std::vector<Scalar>& v, const std::vector<std::uint32_t>& members) {
+    const std::size_t n = g.size();
+    if (n == 0) return;
+    const auto keys = node_keys(topo, members);
+    std::vector<std::uint8_t> changed(n, 0);
+    std::vector<Scalar> p_old(n, 0);
+    std::vector<std::uint32_t> old(n, 0);
+    bool any = false;
+    for (std::size_t k = 0; k < topo.particle.size(); ++k) {
+      const std::size_t j = topo.particle[k], node = topo.node_of[k];
+      if (node_key_[j] >= 0) ++old[node], p_old[node] += pressure_[j];
+      if (node_key_[j] != keys[node] && node_key_[j] >= 0) changed[node] = 1, any = true;
+    }
+    if (!any) return;  // new particles alone change nothing: their nodes start empty
+    std::vector<std::uint32_t> root(n);  // connected components (union-find over the links)
+    for (std::size_t i = 0; i < n; ++i) root[i] = std::uint32_t(i);
+    auto find = [&](std::uint32_t i) {
+      while (root[i] != i) i = root[i] = root[root[i]];
+      return i;
+    };
+    for (const auto& e : g.edges) root[find(std::uint32_t(e.a))] = find(std::uint32_t(e.b));
+    auto storage = [&](std::size_t i) { return g.storage.empty() ? Scalar(0) : g.storage[i]; };
+    std::vector<Scalar> pool(n, 0), target(n, 0), compliance(n, 0), held(n, 0), spare(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t r = find(std::uint32_t(i));
+      if (!changed[i]) {
+        if (!g.fixed[i])
+          compliance[r] += v[i] / bulk_modulus + storage(i), spare[r] += g.content[i] / 2;
+        continue;
+      }
+      // At p = 0 (part-filled: a dry tip) a node keeps what it brought, up to its volume.
+      const Scalar p = std::max(Scalar(0), p_old[i] / Scalar(old[i]));
+      held[i] =
+          p > 0 ? v[i] * std::exp(p / bulk_modulus) + storage(i) * p : std::min(v[i], g.content[i]);
+      pool[r] += g.content[i], target[r] += held[i];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t r = find(std::uint32_t(i));
+      const Scalar surplus = pool[r] - target[r];
+      // The unchanged nodes give at most half their content (then the pool is shared).
+      if (compliance[r] > 0 && surplus > -spare[r]) {
+        if (changed[i])
+          remapped_ += std::abs(held[i] - g.content[i]) / 2, g.content[i] = held[i];
+        else if (!g.fixed[i])
+          g.content[i] += surplus * (v[i] / bulk_modulus + storage(i)) / compliance[r];
+      } else if (changed[i] && target[r] > 0) {
+        const Scalar m = held[i] * pool[r] / target[r];
+        remapped_ += std::abs(m - g.content[i]) / 2, g.content[i] = m;
+      }
+    }
   }
 
   [[nodiscard]] std::int64_t source_node(const fluid_topology<Scalar>& topo) const {
@@ -197,14 +283,21 @@ struct cubic_law_loading {
              const std::vector<Scalar>& v, const std::vector<std::uint32_t>& members) {
     std::fill(content_.begin(), content_.end(), Scalar(0));
     std::fill(pressure_.begin(), pressure_.end(), Scalar(0));
-    content_total_ = occupied_ = 0;
-    for (std::size_t k = 0; k < g.size(); ++k)
+    std::fill(node_key_.begin(), node_key_.end(), std::int64_t(-1));
+    content_total_ = occupied_ = filled_ = 0;
+    for (std::size_t k = 0; k < g.size(); ++k) {
       content_total_ += g.content[k], occupied_ += std::min(g.content[k], v[k]);
+      if (v[k] > 0) filled_ += Scalar(members[k]) * std::min(Scalar(1), g.content[k] / v[k]);
+    }
     for (std::size_t k = 0; k < topo.particle.size(); ++k) {
       const std::uint32_t node = topo.node_of[k];
       content_[topo.particle[k]] = g.content[node] / Scalar(members[node]);
       pressure_[topo.particle[k]] = g.pressure[node];
     }
+    // A node's key: its first member and its size (topo.particle ascends).
+    const auto keys = node_keys(topo, members);
+    for (std::size_t k = 0; k < topo.particle.size(); ++k)
+      node_key_[topo.particle[k]] = keys[topo.node_of[k]];
     p_source_ = 0;
     if (source_ >= 0)
       p_source_ = g.pressure[std::size_t(source_)];
@@ -215,9 +308,11 @@ struct cubic_law_loading {
   Scalar injected_ = 0, volume_ = 0, content0_ = 0, content_total_ = 0, p_source_ = 0;
   Scalar occupied_ = 0;
   Scalar last_time_ = 0, min_k_ = 0;
+  Scalar remapped_ = 0, filled_ = 0;
   std::size_t part_filled_ = 0;
   std::int64_t source_ = -1;
   std::vector<Scalar> content_, pressure_;
+  std::vector<std::int64_t> node_key_;  ///< per particle: its node's key (node_keys), -1: none
   fluid_network<Scalar> network_{};
 };
 
