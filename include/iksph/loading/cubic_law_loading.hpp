@@ -24,8 +24,10 @@ namespace iksph {
 /// is drained (every node full at p = 0); from then on the pump adds Q dt per step at the well
 /// (or, without a well, at the node of `source_particle`) and the fluid flows between linked
 /// nodes by the cubic law. A particle that joins the water set brings an empty node (the fluid
-/// lag): it stays at p = 0 until the flow fills it. The fluid's content is conserved exactly
-/// (`mass_balance_error()`).
+/// lag): it stays at p = 0 until the flow fills it. The fluid belongs to the volume, not to the
+/// particles: a node whose members change (a face-partner pair split or merged) keeps their
+/// pressure, its surplus or deficit balanced against the rest of its connected network (`remap`,
+/// `remapped_volume()`). The fluid's content is conserved exactly (`mass_balance_error()`).
 ///
 /// **The stiffness an explicit solid step carries** (see volume_controlled_loading): each node's
 /// fluid is a spring on its faces, of stiffness 1 / (V_i / K_f + A_i) per unit volume change,
