@@ -96,6 +96,7 @@ struct cubic_law_loading {
       ++members[topo.node_of[k]];
     }
     source_ = source_node(topo);
+    const auto keys = node_keys(topo, members);  // for remap and store
     const auto v = f.volumes(g);
     volume_ = 0;
     for (const Scalar x : v) volume_ += x;
@@ -104,7 +105,7 @@ struct cubic_law_loading {
       last_time_ = t;
       for (std::size_t k = 0; k < g.size(); ++k) g.content[k] = v[k], g.pressure[k] = 0;
       injected_ = 0;
-      store(topo, g, v, members);
+      store(topo, g, v, members, keys);
       content0_ = content_total_;
       return;
     }
@@ -132,11 +133,11 @@ struct cubic_law_loading {
         min_k_ = std::min(min_k_, v[k] / (v[k] / bulk_modulus + g.storage[k]));
       }
     }
-    remap(topo, g, v, members);
+    remap(topo, g, v, keys);
     const auto rep = f.step(g, dt);
     injected_ += rep.inflow;
     part_filled_ = rep.part_filled;
-    store(topo, g, v, members);
+    store(topo, g, v, members, keys);
   }
 
   /// The pump's pressure: the source node's (the well's), or the highest when there is none, Pa.
@@ -220,10 +221,9 @@ struct cubic_law_loading {
   // the changed nodes in proportion to their targets. Content is conserved exactly; the volume
   // moved is `remapped_volume()`.
   void remap(const fluid_topology<Scalar>& topo, flow_graph<Scalar>& g,
-             const std::vector<Scalar>& v, const std::vector<std::uint32_t>& members) {
+             const std::vector<Scalar>& v, const std::vector<std::int64_t>& keys) {
     const std::size_t n = g.size();
     if (n == 0) return;
-    const auto keys = node_keys(topo, members);
     std::vector<std::uint8_t> changed(n, 0);
     std::vector<Scalar> p_old(n, 0);
     std::vector<std::uint32_t> old(n, 0);
@@ -282,7 +282,8 @@ struct cubic_law_loading {
 
   // Back to the particles: each its node's pressure and an equal share of its content.
   void store(const fluid_topology<Scalar>& topo, const flow_graph<Scalar>& g,
-             const std::vector<Scalar>& v, const std::vector<std::uint32_t>& members) {
+             const std::vector<Scalar>& v, const std::vector<std::uint32_t>& members,
+             const std::vector<std::int64_t>& keys) {
     std::fill(content_.begin(), content_.end(), Scalar(0));
     std::fill(pressure_.begin(), pressure_.end(), Scalar(0));
     std::fill(node_key_.begin(), node_key_.end(), std::int64_t(-1));
@@ -296,8 +297,7 @@ struct cubic_law_loading {
       content_[topo.particle[k]] = g.content[node] / Scalar(members[node]);
       pressure_[topo.particle[k]] = g.pressure[node];
     }
-    // A node's key: its first member and its size (topo.particle ascends).
-    const auto keys = node_keys(topo, members);
+    // Each particle's node key, for the next step's remap.
     for (std::size_t k = 0; k < topo.particle.size(); ++k)
       node_key_[topo.particle[k]] = keys[topo.node_of[k]];
     p_source_ = 0;
