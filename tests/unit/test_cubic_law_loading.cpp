@@ -1,5 +1,8 @@
 // The cubic-law loading model (loading/cubic_law_loading.hpp) on a hand-built network: the fluid
-// a particle carries when it moves to another node (a face-partner pair split or merged).
+// a node keeps when its members change (a face-partner pair split or merged) or its pair closes
+// or re-opens (`remap`). Each network has a reservoir node (the well: aperture 1 m, 1e-2 m^2),
+// the pump's source, so a remap's imbalance is a small, computable change of a large network's
+// pressure, as in a run, and not the whole of a few tiny nodes' compressed fluid.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -21,6 +24,8 @@ constexpr double dt = 1e-6;         // s
 constexpr double open_w = 1e-4;     // m
 constexpr double inertia = 26.0;    // rho dx, kg/m^2
 constexpr double viscosity = 1e-3;  // Pa s
+constexpr double well_w = 1.0;      // m: the reservoir node (V = 1e-2 m^2)
+constexpr double K_f = 2.2e9;       // Pa, the default bulk modulus
 
 // Nodes given as lists of particles with their apertures; node k linked to node k + 1.
 net_t network(const std::vector<std::vector<iksph::index_type>>& nodes,
@@ -45,62 +50,140 @@ double total_content(const iksph::cubic_law_loading<double>& l) {
   return l.initial_content() + l.fluid_gained();
 }
 
+// Pump `volume` into the source's node over 200 steps, then let the network settle 300 steps
+// at rest and one more at a viscosity that moves almost nothing in a step (1e3 Pa s).
+double charge(iksph::cubic_law_loading<double>& l, const net_t& net, double volume, double& t,
+              std::size_t& n) {
+  l.balance_steps = 1, l.viscosity = viscosity;
+  l.injection_rate = volume / (200 * dt);
+  l.validate();
+  l.update(n++, t, net);  // the balance: drained at p = 0
+  for (int k = 0; k < 200; ++k) l.update(n++, t += dt, net);
+  l.injection_rate = 0;
+  for (int k = 0; k < 300; ++k) l.update(n++, t += dt, net);
+  l.viscosity = 1e3;
+  l.update(n++, t += dt, net);
+  return total_content(l);
+}
+
 }  // namespace
 
 TEST_CASE(
     "Cubic-law loading: a particle moved from an open pair to a closed one keeps its node's "
     "pressure, and the fluid is conserved",
     "[unit][flow]") {
-  // Three nodes in a line: {0, 1} open (a crack two particles wide), {2} open, {3} closed. The
-  // pump feeds particle 0's node for 200 steps (about 14 MPa); then particle 1 leaves the open
-  // pair and forms a closed pair of its own (its partners changed). Without the remap it would
-  // bring half of the open pair's fluid, 5e-7 m^2, into a node of 1e-8 m^2 (w_min ds), whose
-  // storage is about 3e-15 m^2 / Pa: over 100 GPa.
+  // {0, 1} an open pair (a crack two particles wide), {2} the well (the pump's source), {3}
+  // closed. Then particle 1 leaves the open pair and forms a closed pair of its own (its
+  // partners changed). Without the remap it would bring half of the open pair's fluid, 5e-7
+  // m^2, into a node of 1e-8 m^2 (w_min ds): K_f ln 50 = 8.6 GPa there, and the pair it left
+  // half empty at p = 0.
   iksph::cubic_law_loading<double> l;
-  l.balance_steps = 1, l.viscosity = viscosity, l.source_particle = 0;
-  l.injection_rate = 1e-7 / (200 * dt);  // m^2/s
-  l.validate();
-  const auto before = network({{0, 1}, {2}, {3}}, {open_w, open_w, 0});
+  l.source_particle = 2;
+  const auto before = network({{0, 1}, {2}, {3}}, {open_w, well_w, 0});
   double t = 0;
-  l.update(0, t, before);  // the balance: drained at p = 0
-  for (std::size_t n = 1; n <= 200; ++n) l.update(n, t += dt, before);
+  std::size_t n = 0;
+  const double m_before = charge(l, before, 1e-2 * 16e6 / K_f, t, n);
   const double p_before = l.pressure_at(1, 0);
-  REQUIRE(p_before > 1e6);
+  REQUIRE(p_before > 10e6);
   REQUIRE(l.remapped_volume() == 0);  // the same nodes every step: nothing moved
-  const double m_before = total_content(l);
 
-  const auto after = network({{0}, {1}, {2}, {3}}, {open_w, 0, open_w, 0});
-  l.injection_rate = 0;
-  l.update(201, t += dt, after);
-  const double p_moved = l.pressure_at(1, 0);
-  INFO("pressure before " << p_before << " Pa, of the moved particle's closed node " << p_moved
-                          << " Pa, remapped " << l.remapped_volume() << " m^2");
-  // The closed node holds the pressure its particle had (the flow out of it over one step is
-  // small: T = w_min^3 / (12 mu ds)); the open node it left lost half its members and keeps its
-  // pressure too.
-  CHECK(p_moved == Approx(p_before).epsilon(0.05));
-  CHECK(l.pressure_at(0, 0) == Approx(p_before).epsilon(0.05));
+  l.update(n++, t += dt, network({{0}, {1}, {2}, {3}}, {open_w, 0, well_w, 0}));
+  const double p_moved = l.pressure_at(1, 0), p_left = l.pressure_at(0, 0);
+  INFO("pressure before " << p_before << " Pa; the moved particle's closed node " << p_moved
+                          << " Pa, the pair it left " << p_left << " Pa, the well "
+                          << l.pressure_at(2, 0) << " Pa; remapped " << l.remapped_volume()
+                          << " m^2");
+  // The new closed node takes w_min ds e^{p/K} + A p, about 5.8e-8 m^2 (4.8e-8 of it the
+  // storage A that steadies the explicit step), out of the well's compressed fluid: a drop of
+  // 5.8e-8 / (1e-2 / K_f) = 13 kPa, 8e-4 of p.
+  CHECK(p_moved == Approx(p_before).epsilon(1e-3));
+  CHECK(p_left == Approx(p_before).epsilon(1e-3));
+  CHECK(p_moved < p_before);
   CHECK(l.remapped_volume() > 0.9 * 0.5 * open_w * ds);  // most of the moved share went back
-  // Exactly conserved: nothing pumped in this step.
   CHECK(total_content(l) == Approx(m_before).epsilon(1e-12));
-  CHECK(l.mass_balance_error() < 1e-12);
 }
 
 TEST_CASE("Cubic-law loading: a particle that joins a node brings no fluid (the lag)",
           "[unit][flow]") {
   iksph::cubic_law_loading<double> l;
-  l.balance_steps = 1, l.viscosity = viscosity, l.source_particle = 0;
-  l.injection_rate = 1e-3;
-  const auto before = network({{0}, {2}}, {open_w, open_w});
+  l.source_particle = 0;
+  const auto before = network({{0}, {2}}, {well_w, open_w});
   double t = 0;
-  l.update(0, t, before);
-  for (std::size_t n = 1; n <= 100; ++n) l.update(n, t += dt, before);
-  const double m_before = total_content(l);
+  std::size_t n = 0;
+  const double m_before = charge(l, before, 1e-2 * 5e6 / K_f, t, n);
   // Particle 5 fails and joins as a node of its own, linked to node {2}: empty, at p = 0.
-  l.injection_rate = 0;
-  l.update(101, t += dt, network({{0}, {2}, {5}}, {open_w, open_w, open_w}));
+  l.update(n++, t += dt, network({{0}, {2}, {5}}, {well_w, open_w, open_w}));
   CHECK(l.remapped_volume() == 0);
   CHECK(total_content(l) == Approx(m_before).epsilon(1e-12));
   CHECK(l.part_filled_nodes() >= 1);
   CHECK(l.pressure_at(5, 0) == 0);
+}
+
+TEST_CASE(
+    "Cubic-law loading: a pair that closes on its fluid gives it to the network, and one that "
+    "re-opens takes what holds its pressure, as a uniform drop of the network's",
+    "[unit][flow]") {
+  // The well {0} and two one-particle open pairs {1}, {2} at about 16 MPa. Then particle 2's
+  // pair closes (its members are the same: only its aperture says so): its fluid, about 1e-6
+  // m^2, cannot stay in w_min ds = 1e-8 m^2. Then it re-opens.
+  iksph::cubic_law_loading<double> l;
+  l.source_particle = 0;
+  const auto open = network({{0}, {1}, {2}}, {well_w, open_w, open_w});
+  double t = 0;
+  std::size_t n = 0;
+  const double m_before = charge(l, open, 1e-2 * 16e6 / K_f, t, n);
+  const double p_open = l.pressure_at(2, 0), p_well = l.pressure_at(0, 0);
+  REQUIRE(p_open > 10e6);
+  // The well's compliance dominates the network's: the imbalance over it is the change.
+  const double c_well = 1e-2 / K_f;
+
+  l.update(n++, t += dt, network({{0}, {1}, {2}}, {well_w, open_w, 0}));
+  const double p_closed = l.pressure_at(2, 0), rise = l.pressure_at(0, 0) - p_well;
+  const double surplus = (open_w - 1e-6) * ds * std::exp(p_open / K_f);
+  INFO("open " << p_open << " Pa; closed " << p_closed << " Pa; the well rose " << rise
+               << " Pa (the surplus over its compliance " << surplus / c_well << " Pa); remapped "
+               << l.remapped_volume() << " m^2");
+  // The closed node keeps its pressure; its fluid raises the rest. Without the open / closed
+  // mark in the node key the remap does not see the closure: 338 MPa in the closed node (its
+  // storage A holding most of the 1e-6 m^2), the rest unchanged.
+  CHECK(p_closed == Approx(p_open).epsilon(1e-4));
+  CHECK(rise == Approx(surplus / c_well).epsilon(0.05));
+  CHECK(l.pressure_at(1, 0) - p_open == Approx(rise).epsilon(0.05));
+  CHECK(total_content(l) == Approx(m_before).epsilon(1e-12));
+
+  const double p_rest = l.pressure_at(1, 0);
+  l.update(n++, t += dt, open);
+  const double p_reopened = l.pressure_at(2, 0), drop = p_rest - l.pressure_at(1, 0);
+  INFO("re-opened " << p_reopened << " Pa; the rest dropped " << drop << " Pa");
+  // It takes the fluid that holds its pressure in its opened volume, the whole network's
+  // pressure falling alike (the same fluid went back: the drop is the rise; the closed node
+  // kept p_open, the flow evens the rest out over the next steps).
+  CHECK(p_reopened == Approx(p_closed - drop).epsilon(1e-3));
+  CHECK(drop == Approx(rise).epsilon(0.05));
+  CHECK(l.part_filled_nodes() == 0);
+  CHECK(total_content(l) == Approx(m_before).epsilon(1e-12));
+}
+
+TEST_CASE(
+    "Cubic-law loading: a re-opening that needs more than all the compressed fluid leaves the "
+    "network at p = 0, full, and the opened node part-filled",
+    "[unit][flow]") {
+  // No well: 1e-8 m^2 pumped into two open pairs and a closed one (about 1 MPa: the storage
+  // A that steadies the explicit step holds most of it);
+  // a third, closed, re-opens to 1e-6 m^2.
+  iksph::cubic_law_loading<double> l;
+  l.source_particle = 0;
+  const auto closed = network({{0}, {1}, {2}}, {open_w, open_w, 0});
+  double t = 0;
+  std::size_t n = 0;
+  const double m_before = charge(l, closed, 1e-8, t, n);
+  REQUIRE(l.pressure_at(0, 0) > 0.3e6);
+  l.update(n++, t += dt, network({{0}, {1}, {2}}, {open_w, open_w, open_w}));
+  INFO("pressures " << l.pressure_at(0, 0) << ", " << l.pressure_at(1, 0) << ", "
+                    << l.pressure_at(2, 0) << " Pa; part-filled " << l.part_filled_nodes());
+  CHECK(l.pressure_at(0, 0) == 0);
+  CHECK(l.pressure_at(2, 0) == 0);
+  CHECK(l.part_filled_nodes() >= 1);
+  CHECK(l.fluid_volume() <= l.network_volume());
+  CHECK(total_content(l) == Approx(m_before).epsilon(1e-12));
 }

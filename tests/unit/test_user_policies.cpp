@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "iksph/interaction/pair_rule.hpp"
+
 #include "user_policies/setup.hpp"
 
 namespace {
@@ -17,7 +19,51 @@ struct uniform : decline {
     return pressure();
   }
 };
+/// The wet plate with the moving-ghost rule and shielding (presets::hydrofrac's pair rule): the
+/// intact pairs across the slit are cut by its water particles and carry their pressure.
+template <class Loading>
+struct wet_plate_cut : user::wet_plate<Loading> {
+  using pair_rule = iksph::extrapolated_pair_rule<double, true>;
+};
 }  // namespace
+
+TEST_CASE(
+    "user fluid loading: with shielding, the pairs cut by the slit carry the local pressure of "
+    "the water particle that cuts them",
+    "[user_policies]") {
+  // As below, with every intact pair across the slit cut (three-point shielding) and loaded by
+  // the moving-ghost rule's ghost force at the pressure of its cutter, the water particle nearest
+  // the pair's midpoint (a midpoint between two water particles takes one of them: up to half a
+  // spacing off, p / p_well 1 / 60 off). Measured: within 0.001 of p / p_well on the face, and
+  // 1.003 of it at the far end. Loaded at the well's pressure instead (before the cutters),
+  // 0.089 off, and the far end 1.335 times its share.
+  const auto plate = user::make_slit_plate();
+  auto pol = user::rock_policies<wet_plate_cut<decline>>();
+  pol.fluid_loading.schedule.balance_steps = 0;
+  pol.fluid_loading.schedule.initial_pressure = 1e6;
+  pol.fluid_loading.well = plate.well;
+  pol.fluid_loading.reach = 30 * user::dx;
+  auto upol = user::rock_policies<wet_plate_cut<uniform>>();
+  upol.fluid_loading.schedule = pol.fluid_loading.schedule;
+  const iksph::stepper<wet_plate_cut<decline>> s(plate.particles, pol);
+  const iksph::stepper<wet_plate_cut<uniform>> u(plate.particles, upol);
+  double worst = 0, far = 0;
+  for (std::size_t k = 3; k + 3 < plate.face.size(); ++k) {
+    const std::size_t i = plate.face[k];
+    const iksph::vector_t<double, 2> below(s.particles().x[i][0], plate.well[1]);
+    const double ratio = s.policy().fluid_loading.pressure_at(i, below) / 1e6;
+    const double a = s.accelerations()[i][1], a_uniform = u.accelerations()[i][1];
+    REQUIRE(a_uniform > 0);
+    worst = std::max(worst, std::abs(a / a_uniform - ratio));
+    far = a / a_uniform / ratio;
+  }
+  std::printf(
+      "shielded slit: |a / a_uniform - p / p_well| <= %.3f on the face; at its far end a / "
+      "a_uniform = %.3f p / p_well\n",
+      worst, far);
+  CHECK(worst < 0.02);
+  CHECK(far == Approx(1).margin(0.1));
+}
 
 TEST_CASE("user fluid loading: the face load follows the pressure falling from the well",
           "[user_policies]") {

@@ -153,10 +153,12 @@ bool add_ghost(const E& e, std::size_t i, index_type j, std::size_t q, const Gho
     return true;
   }
   if constexpr (E::pair_rule_type::shields) {
-    const std::uint8_t w = e.tracker.pair_weights()[e.nl.offsets[i] + q];
+    const std::size_t pair = e.nl.offsets[i] + q;
+    const std::uint8_t w = e.tracker.pair_weights()[pair];
     if (E::pair_rule_type::loads_across_cut_pairs && w == 2) {  // across a water-filled crack
-      Ghost g = g0;
-      g.pressure = e.pol.fluid_loading.pressure();
+      Ghost g = g0;  // at the pressure of the water particle that cuts it
+      const index_type m = e.tracker.pair_cutters()[pair];
+      g.pressure = S(e.pol.fluid_loading.pressure_at(m, e.ps.x[m]));
       acc.noalias() += e.ps.mass[j] * e.pol.pair_rule.ghost_force(g);
     }
     if (w != 1) return true;  // the pair is cut

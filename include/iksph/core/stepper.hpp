@@ -381,8 +381,9 @@ class stepper {
   void states_changed() {
     if constexpr (engine_type::has_states) {
       if constexpr (pair_rule_type::shields)
-        e_.tracker.compute_shielding(e_.ps, e_.nl, e_.pol.pair_rule.shield_radius(e_.h),
-                                     [this](std::size_t k) { return e_.frozen(k); });
+        e_.tracker.compute_shielding(
+            e_.ps, e_.nl, e_.pol.pair_rule.shield_radius(e_.h),
+            [this](std::size_t k) { return e_.frozen(k); }, pair_rule_type::loads_across_cut_pairs);
       refresh_clean();
     }
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,9 @@ class fracture_tracker {
 
   [[nodiscard]] const std::vector<event_type>& events() const noexcept { return events_; }
   [[nodiscard]] const std::vector<std::uint8_t>& pair_weights() const noexcept { return w_; }
+  /// Per pair (aligned with nl.indices), the water particle that cuts a pair of weight 2: its
+  /// pressure is the load across the pair (recorded only when compute_shielding was asked to).
+  [[nodiscard]] const std::vector<index_type>& pair_cutters() const noexcept { return cut_by_; }
 
   static bool intact(const particles_type& ps, std::size_t i) {
     return ps.state[i] == static_cast<std::uint8_t>(particle_state::intact);
@@ -152,10 +156,13 @@ class fracture_tracker {
   /// between them and projects strictly inside it: 2 if a water particle cuts it (a water-filled
   /// crack lies between them), else 0 (a dry one).
   /// `frozen(k)` says whether real particle k is a ghost (failed; with contact, failed and open).
+  /// With `cutters`, each pair of weight 2 also records the water particle that cuts it
+  /// (`pair_cutters`).
   template <class Frozen>
   void compute_shielding(const particles_type& ps, const neighbour_list& nl, Scalar radius,
-                         const Frozen& frozen) {
+                         const Frozen& frozen, bool cutters = false) {
     w_.assign(nl.indices.size(), 1);
+    if (cutters) cut_by_.assign(nl.indices.size(), 0);
     const Scalar r2 = radius * radius;
     const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(ps.n_real);
     IKSPH_OMP_PARALLEL_FOR
@@ -171,36 +178,44 @@ class fracture_tracker {
         if (j < ps.n_real && frozen(j)) continue;
         const auto dij = ps.x[j] - ps.x[i];
         const Scalar len2 = dij.squaredNorm();
+        Scalar nearest = std::numeric_limits<Scalar>::max();  // of a wet cutter to the midpoint
         for (const index_type m : row) {
           if (m >= ps.n_real || !frozen(m)) continue;
           const auto dim = ps.x[m] - ps.x[i];
           const Scalar t = dim.dot(dij);
           if (t <= 0 || t >= len2) continue;
           if ((dim - (t / len2) * dij).squaredNorm() < r2) {
-            const bool wet = ps.state[m] == static_cast<std::uint8_t>(particle_state::water);
-            w_[nl.offsets[i] + a] = wet ? 2 : 0;
-            if (wet) break;
+            std::uint8_t& w = w_[nl.offsets[i] + a];
+            if (ps.state[m] != static_cast<std::uint8_t>(particle_state::water)) {
+              if (w != 2) w = 0;  // a dry cutter; a wet one decides
+              continue;
+            }
+            w = 2;
+            if (!cutters) break;
+            // The cutter whose pressure loads the pair: the wet one nearest its midpoint.
+            const Scalar d2 = (dim - Scalar(0.5) * dij).squaredNorm();
+            if (d2 < nearest) nearest = d2, cut_by_[nl.offsets[i] + a] = m;
           }
         }
       }
     }
   }
 
-  /// The run-time state (base/hooks.hpp): the shielding weights and the event log, both of
-  /// varying length.
+  /// The run-time state (base/hooks.hpp): the shielding weights, their cutters and the event
+  /// log, all of varying length.
   template <class V>
   void fields(V& v) {
-    v("pair_weights", w_, true), v("events", events_, true);
+    v("pair_weights", w_, true), v("pair_cutters", cut_by_, true), v("events", events_, true);
   }
   template <class V>
   void fields(V& v) const {
-    v("pair_weights", w_, true), v("events", events_, true);
+    v("pair_weights", w_, true), v("pair_cutters", cut_by_, true), v("events", events_, true);
   }
 
  private:
   std::vector<event_type> events_;
   std::vector<std::uint8_t> mode_, w_;
-  std::vector<index_type> fresh_;
+  std::vector<index_type> fresh_, cut_by_;
   bool keep_ = false;
 };
 

@@ -153,8 +153,9 @@ class state_reader {
 };
 
 inline constexpr char checkpoint_magic[8] = {'I', 'K', 'S', 'P', 'H', 'C', 'K', '1'};
-// 2: fields in stepper::visit_state order; 3: the cubic-law model's node keys.
-inline constexpr std::uint32_t checkpoint_version = 3;
+// 2: fields in stepper::visit_state order; 3: the cubic-law model's node keys; 4: the
+// shielding's cutters (tracker pair_cutters).
+inline constexpr std::uint32_t checkpoint_version = 4;
 
 template <class Config>
 std::uint64_t checkpoint_fingerprint(const stepper<Config>& s) {

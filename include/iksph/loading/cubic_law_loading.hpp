@@ -196,30 +196,35 @@ struct cubic_law_loading {
     v("flow_node_key", s.node_key_, true), v("remapped", s.remapped_);
   }
 
-  // Each node's key: (its first member) * 2^20 + its size, so a node whose members changed has
-  // another key.
+  // Each node's key: (its first member) * 2^21 + its size * 2 + 1 when it is open (its aperture
+  // above 0), so a node whose members changed, or whose pair closed or opened, has another key.
   [[nodiscard]] static std::vector<std::int64_t> node_keys(
       const fluid_topology<Scalar>& topo, const std::vector<std::uint32_t>& members) {
     std::vector<std::int64_t> key(topo.nodes(), -1);
     for (std::size_t k = 0; k < topo.particle.size(); ++k) {
-      auto& q = key[topo.node_of[k]];
-      if (q < 0)
-        q = std::int64_t(topo.particle[k]) * (std::int64_t(1) << 20) + members[topo.node_of[k]];
+      const std::uint32_t node = topo.node_of[k];
+      if (key[node] < 0)
+        key[node] = std::int64_t(topo.particle[k]) * (std::int64_t(1) << 21) +
+                    std::int64_t(members[node]) * 2 + (topo.aperture[node] > 0 ? 1 : 0);
     }
     return key;
   }
 
   // The fluid belongs to the volume, not to the particles. A node whose members changed (a
-  // particle moved to another face-partner pair, two pairs merged or one split) would otherwise
-  // take its members' equal shares into a volume that need not hold them: the share of an open
-  // pair moved into a closed one is hundreds of MPa there, and the open pair it left is half
-  // empty. So the changed nodes of a connected component pool their fluid; each takes the
-  // content that holds its returning members' mean pressure in its volume (a node of new
-  // particles only stays empty: the lag); what the pool has over or under that goes to or comes
-  // from the component's unchanged nodes in proportion to their compliance V / K_f + A (a uniform
-  // change of their pressure: the flow that would equalise it), or, without any, is shared by
-  // the changed nodes in proportion to their targets. Content is conserved exactly; the volume
-  // moved is `remapped_volume()`.
+  // particle moved to another face-partner pair, two pairs merged or one split), or whose pair
+  // closed or opened, would otherwise take its members' equal shares into a volume that need not
+  // hold them: the share of an open pair moved into a closed one (V = w_min ds) is hundreds of
+  // MPa there, and the open pair it left is half empty. So each changed node takes the content
+  // that holds its returning members' mean pressure in its new volume (a node of new particles
+  // only stays empty: the lag; at p = 0 a node keeps what it brought, up to its volume), and the
+  // imbalance E of its connected component (what the changed nodes brought less what they take)
+  // is a uniform change of the component's pressure, shared by compliance V / K_f + A (the flow
+  // that would equalise it): a surplus (a closure, a share moved into a smaller node) raises the
+  // unchanged nodes (or, without any, the changed ones); a deficit (a pair that opened, a share
+  // moved out) lowers every node of the component alike, none below full at p = 0 (`drain`); a
+  // deficit larger than all the compressed fluid leaves the changed nodes short (part-filled,
+  // until the flow fills them). Content is conserved exactly; the volume moved is
+  // `remapped_volume()`.
   void remap(const fluid_topology<Scalar>& topo, flow_graph<Scalar>& g,
              const std::vector<Scalar>& v, const std::vector<std::int64_t>& keys) {
     const std::size_t n = g.size();
@@ -230,8 +235,9 @@ struct cubic_law_loading {
     bool any = false;
     for (std::size_t k = 0; k < topo.particle.size(); ++k) {
       const std::size_t j = topo.particle[k], node = topo.node_of[k];
-      if (node_key_[j] >= 0) ++old[node], p_old[node] += pressure_[j];
-      if (node_key_[j] != keys[node] && node_key_[j] >= 0) changed[node] = 1, any = true;
+      if (node_key_[j] < 0) continue;
+      ++old[node], p_old[node] += pressure_[j];
+      if (node_key_[j] != keys[node]) changed[node] = 1, any = true;
     }
     if (!any) return;  // new particles alone change nothing: their nodes start empty
     std::vector<std::uint32_t> root(n);  // connected components (union-find over the links)
@@ -241,35 +247,90 @@ struct cubic_law_loading {
       return i;
     };
     for (const auto& e : g.edges) root[find(std::uint32_t(e.a))] = find(std::uint32_t(e.b));
-    auto storage = [&](std::size_t i) { return g.storage.empty() ? Scalar(0) : g.storage[i]; };
-    std::vector<Scalar> pool(n, 0), target(n, 0), compliance(n, 0), held(n, 0), spare(n, 0);
+    auto compliance = [&](std::size_t i) {
+      return v[i] / bulk_modulus + (g.storage.empty() ? Scalar(0) : g.storage[i]);
+    };
+    std::vector<Scalar> imbalance(n, 0), c_same(n, 0), c_changed(n, 0), before(g.content);
+    std::vector<std::uint8_t> touched(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
+      if (g.fixed[i]) continue;
       const std::uint32_t r = find(std::uint32_t(i));
       if (!changed[i]) {
-        if (!g.fixed[i])
-          compliance[r] += v[i] / bulk_modulus + storage(i), spare[r] += g.content[i] / 2;
+        c_same[r] += compliance(i);
         continue;
       }
-      // At p = 0 (part-filled: a dry tip) a node keeps what it brought, up to its volume.
+      touched[r] = 1;
+      c_changed[r] += compliance(i);
       const Scalar p = std::max(Scalar(0), p_old[i] / Scalar(old[i]));
-      held[i] =
-          p > 0 ? v[i] * std::exp(p / bulk_modulus) + storage(i) * p : std::min(v[i], g.content[i]);
-      pool[r] += g.content[i], target[r] += held[i];
+      const Scalar a = g.storage.empty() ? Scalar(0) : g.storage[i];
+      const Scalar target =
+          p > 0 ? v[i] * std::exp(p / bulk_modulus) + a * p : std::min(v[i], g.content[i]);
+      imbalance[r] += g.content[i] - target;
+      g.content[i] = target;
     }
+    // Surpluses: a uniform rise of the unchanged nodes (or of the changed, without any).
+    for (std::size_t i = 0; i < n; ++i) {
+      if (g.fixed[i]) continue;
+      const std::uint32_t r = find(std::uint32_t(i));
+      if (!(imbalance[r] > 0)) continue;
+      const bool to_same = c_same[r] > 0;
+      if (to_same != bool(changed[i]))
+        g.content[i] += imbalance[r] * compliance(i) / (to_same ? c_same[r] : c_changed[r]);
+    }
+    // Deficits: a uniform drop d of every node of the component, none below full at p = 0
+    // (floor min(content, V)): sum_i max(floor_i, m_i - d c_i) = sum_i m_i - D, by bisection.
+    std::vector<std::vector<std::size_t>> short_of(n);  // per short component, its nodes
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t r = find(std::uint32_t(i));
-      const Scalar surplus = pool[r] - target[r];
-      // The unchanged nodes give at most half their content (then the pool is shared).
-      if (compliance[r] > 0 && surplus > -spare[r]) {
-        if (changed[i])
-          remapped_ += std::abs(held[i] - g.content[i]) / 2, g.content[i] = held[i];
-        else if (!g.fixed[i])
-          g.content[i] += surplus * (v[i] / bulk_modulus + storage(i)) / compliance[r];
-      } else if (changed[i] && target[r] > 0) {
-        const Scalar m = held[i] * pool[r] / target[r];
-        remapped_ += std::abs(m - g.content[i]) / 2, g.content[i] = m;
-      }
+      if (!g.fixed[i] && touched[r] && imbalance[r] < 0) short_of[r].push_back(i);
     }
+    for (std::size_t r = 0; r < n; ++r) {
+      const auto& nodes = short_of[r];
+      if (nodes.empty()) continue;
+      Scalar room = 0, d_max = 0;
+      for (const std::size_t i : nodes) {
+        const Scalar floor = std::min(g.content[i], v[i]), c = compliance(i);
+        room += g.content[i] - floor;
+        if (c > 0) d_max = std::max(d_max, (g.content[i] - floor) / c);
+      }
+      const Scalar need = -imbalance[r];
+      if (need >= room) {  // all the compressed fluid, and the changed nodes short of the rest
+        const Scalar missing = need - room;
+        Scalar held = 0;
+        for (const std::size_t i : nodes) {
+          g.content[i] = std::min(g.content[i], v[i]);
+          if (changed[i]) held += g.content[i];
+        }
+        const Scalar keep = held > missing ? 1 - missing / held : Scalar(0);
+        for (const std::size_t i : nodes)
+          if (changed[i]) g.content[i] *= keep;
+        continue;
+      }
+      auto drained = [&](Scalar d) {
+        Scalar out = 0;
+        for (const std::size_t i : nodes)
+          out += g.content[i] -
+                 std::max(std::min(g.content[i], v[i]), g.content[i] - d * compliance(i));
+        return out;
+      };  // nondecreasing in d; drained(d_max) = room > need
+      Scalar lo = 0, hi = d_max;
+      for (int it = 0; it < 60; ++it) {
+        const Scalar mid = (lo + hi) / 2;
+        (drained(mid) < need ? lo : hi) = mid;
+      }
+      std::vector<Scalar> taken(nodes.size());
+      Scalar out = 0;
+      for (std::size_t k = 0; k < nodes.size(); ++k) {
+        const std::size_t i = nodes[k];
+        const Scalar floor = std::min(g.content[i], v[i]);
+        taken[k] = g.content[i] - std::max(floor, g.content[i] - hi * compliance(i));
+        out += taken[k];
+      }
+      // The bisection's last bit (out >= need) back in proportion: exact content.
+      const Scalar scale = out > 0 ? need / out : Scalar(0);
+      for (std::size_t k = 0; k < nodes.size(); ++k) g.content[nodes[k]] -= taken[k] * scale;
+    }
+    for (std::size_t i = 0; i < n; ++i) remapped_ += std::abs(g.content[i] - before[i]) / 2;
   }
 
   [[nodiscard]] std::int64_t source_node(const fluid_topology<Scalar>& topo) const {
