@@ -10,9 +10,12 @@ Reads a run of scenes/studies/A1_pump.toml (A1 with a pump and cubic-law flow, r
   - the kinetic energy: at every row from the HF initiation on, below 1% of the injection work
     W(t) = integral of p dV_injected (trapezoidal over the rows), less the kinetic energy the
     in-situ balance left when the pump started;
-  - the characteristic loads (summary.json): all three reached, and distinct and in the paper's
-    order, HF initiation < approaching < NF initiation in pressure, each at least 1% above the
-    one before.
+  - the characteristic loads (summary.json): all three reached and distinct (each pair at least
+    1% apart in pressure), and NF initiation at least 1% above approaching (the issue: "the three
+    characteristic loads are distinct (approaching below NF initiation, as the paper's
+    figures show)"). HF initiation is not required below approaching: under a pump the
+    breakdown is where the pressure peaks and falls while the crack grows (the KGD toughness
+    solution), unlike the paper's prescribed, rising pressure.
 Exit status 0 when all of it holds (standard library only)."""
 import csv
 import json
@@ -74,10 +77,14 @@ def main(argv):
         f"{n} {loads[n]['pressure_Pa'] / 1e6:.3f} MPa (step {loads[n]['step']})" if loads[n]["reached"]
         else f"{n} not reached" for n in names))
     if all(loads[n]["reached"] for n in names):
-        for a, b in zip(names, names[1:]):
-            if not loads[b]["pressure_Pa"] > 1.01 * loads[a]["pressure_Pa"]:
-                failures.append(f"{b} ({loads[b]['pressure_Pa'] / 1e6:.3f} MPa) not 1% above {a} "
-                                f"({loads[a]['pressure_Pa'] / 1e6:.3f} MPa)")
+        p = {n: loads[n]["pressure_Pa"] for n in names}
+        for a, b in (("hf_initiation", "approaching"), ("hf_initiation", "nf_initiation")):
+            if abs(p[a] - p[b]) < 0.01 * max(p[a], p[b]):
+                failures.append(f"{a} ({p[a] / 1e6:.3f} MPa) and {b} ({p[b] / 1e6:.3f} MPa) "
+                                f"not 1% apart")
+        if not p["nf_initiation"] > 1.01 * p["approaching"]:
+            failures.append(f"nf_initiation ({p['nf_initiation'] / 1e6:.3f} MPa) not 1% above "
+                            f"approaching ({p['approaching'] / 1e6:.3f} MPa)")
     else:
         failures.append("not every characteristic load was reached")
 
