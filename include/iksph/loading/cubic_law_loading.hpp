@@ -221,7 +221,7 @@ struct cubic_law_loading {
   // is a uniform change of the component's pressure, shared by compliance V / K_f + A (the flow
   // that would equalise it): a surplus (a closure, a share moved into a smaller node) raises the
   // unchanged nodes (or, without any, the changed ones); a deficit (a pair that opened, a share
-  // moved out) lowers every node of the component alike, none below full at p = 0 (`drain`); a
+  // moved out) lowers every node of the component alike, none below full at p = 0 (bisection); a
   // deficit larger than all the compressed fluid leaves the changed nodes short (part-filled,
   // until the flow fills them). Content is conserved exactly; the volume moved is
   // `remapped_volume()`.
