@@ -184,6 +184,6 @@ TEST_CASE(
   CHECK(l.pressure_at(0, 0) == 0);
   CHECK(l.pressure_at(2, 0) == 0);
   CHECK(l.part_filled_nodes() >= 1);
-  CHECK(l.fluid_volume() <= l.network_volume());
+  CHECK(l.pressure_at(1, 0) == 0);  // the open pair that gave its compressed fluid too
   CHECK(total_content(l) == Approx(m_before).epsilon(1e-12));
 }

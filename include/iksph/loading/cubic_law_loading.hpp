@@ -25,9 +25,10 @@ namespace iksph {
 /// (or, without a well, at the node of `source_particle`) and the fluid flows between linked
 /// nodes by the cubic law. A particle that joins the water set brings an empty node (the fluid
 /// lag): it stays at p = 0 until the flow fills it. The fluid belongs to the volume, not to the
-/// particles: a node whose members change (a face-partner pair split or merged) keeps their
-/// pressure, its surplus or deficit balanced against the rest of its connected network (`remap`,
-/// `remapped_volume()`). The fluid's content is conserved exactly (`mass_balance_error()`).
+/// particles: a node whose members change (a face-partner pair split or merged) or whose pair
+/// closes or opens keeps their pressure, its surplus or deficit a uniform change of the rest of
+/// its connected network's (`remap`, `remapped_volume()`). The fluid's content is conserved exactly
+/// (`mass_balance_error()`).
 ///
 /// **The stiffness an explicit solid step carries** (see volume_controlled_loading): each node's
 /// fluid is a spring on its faces, of stiffness 1 / (V_i / K_f + A_i) per unit volume change,
@@ -247,9 +248,8 @@ struct cubic_law_loading {
       return i;
     };
     for (const auto& e : g.edges) root[find(std::uint32_t(e.a))] = find(std::uint32_t(e.b));
-    auto compliance = [&](std::size_t i) {
-      return v[i] / bulk_modulus + (g.storage.empty() ? Scalar(0) : g.storage[i]);
-    };
+    auto storage = [&](std::size_t i) { return g.storage.empty() ? Scalar(0) : g.storage[i]; };
+    auto compliance = [&](std::size_t i) { return v[i] / bulk_modulus + storage(i); };
     std::vector<Scalar> imbalance(n, 0), c_same(n, 0), c_changed(n, 0), before(g.content);
     std::vector<std::uint8_t> touched(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -262,9 +262,8 @@ struct cubic_law_loading {
       touched[r] = 1;
       c_changed[r] += compliance(i);
       const Scalar p = std::max(Scalar(0), p_old[i] / Scalar(old[i]));
-      const Scalar a = g.storage.empty() ? Scalar(0) : g.storage[i];
       const Scalar target =
-          p > 0 ? v[i] * std::exp(p / bulk_modulus) + a * p : std::min(v[i], g.content[i]);
+          p > 0 ? v[i] * std::exp(p / bulk_modulus) + storage(i) * p : std::min(v[i], g.content[i]);
       imbalance[r] += g.content[i] - target;
       g.content[i] = target;
     }
