@@ -187,3 +187,45 @@ TEST_CASE(
   CHECK(l.pressure_at(1, 0) == 0);  // the open pair that gave its compressed fluid too
   CHECK(total_content(l) == Approx(m_before).epsilon(1e-12));
 }
+
+TEST_CASE(
+    "Cubic-law loading: with storage_lag_floor a closed node follows the well within steps, "
+    "without it over hundreds; its volume and the content unchanged",
+    "[unit][flow]") {
+  // {0} the well (the pump's source), {1} a closed pair (w_min ds = 1e-8 m^2). The step's bound
+  // gives the closed node a storage A = 2 ds dt^2 / (0.25 rho dx) - V / K_f = 3.1e-15 m^2/Pa;
+  // its link to the well carries T = 2 w_min^3 / (12 mu ds) (the harmonic mean with the well's
+  // 1 m), so at w_min = 1 um and 1e-3 Pa s its time constant A / T is 0.19 s, 190,000 steps:
+  // 1 - e^{-5 dt / 0.19 s} = 2.7e-5 of the gap closed in 5 steps. The floor makes it at most
+  // one step: backward Euler then closes at least half of the gap each step.
+  const auto net = network({{0}, {1}}, {well_w, 0});
+  auto run = [&](bool floor, double& p_well, double& p_closed, double& volume, double& content) {
+    iksph::cubic_law_loading<double> l;
+    l.source_particle = 0, l.balance_steps = 1, l.viscosity = viscosity;
+    l.storage_lag_floor = floor;
+    l.validate();
+    double t = 0;
+    std::size_t n = 0;
+    l.update(n++, t, net);                      // the balance: drained at p = 0
+    l.update(n++, t += dt, net);                // its end: the pump starts after it
+    l.injection_rate = 1e-2 * 10e6 / K_f / dt;  // the well to about 10 MPa in one step
+    l.update(n++, t += dt, net);
+    const double m0 = total_content(l);
+    l.injection_rate = 0;
+    for (int k = 0; k < 5; ++k) l.update(n++, t += dt, net);
+    p_well = l.pressure_at(0, 0), p_closed = l.pressure_at(1, 0);
+    volume = l.network_volume(), content = total_content(l) - m0;
+  };
+  double pw0, pc0, v0, c0, pw1, pc1, v1, c1;
+  run(false, pw0, pc0, v0, c0);
+  run(true, pw1, pc1, v1, c1);
+  INFO("after 5 steps: without the floor the closed node at "
+       << pc0 / pw0 << " of the well (" << pw0 << " Pa), with it at " << pc1 / pw1 << " (" << pw1
+       << " Pa)");
+  REQUIRE(pw0 > 9e6);
+  CHECK(pc0 / pw0 < 1e-3);  // 2.7e-5 (measured 3.2e-5)
+  CHECK(pc1 / pw1 > 0.95);  // at least 1 - 2^-5 = 0.97 (measured 0.9986)
+  CHECK(v1 == v0);          // the floor is the links' aperture, not the node's volume
+  CHECK(std::abs(c0) < 1e-15);
+  CHECK(std::abs(c1) < 1e-15);
+}

@@ -50,6 +50,15 @@ struct cubic_law_loading {
   Scalar min_aperture = 1e-6;        ///< residual hydraulic aperture of a closed crack, m
   Scalar max_pressure = 1e12;        ///< Pa: the pump stops while the source is at it
   Scalar stiffness_safety = 0.25;    ///< of the explicit bound above, in (0, 4)
+  /// When true, a node's links carry flow with at least the aperture that fills its capacity
+  /// c = V / K_f + A through one link within a step, w_lag = (12 mu_f ds c / dt)^(1/3) (its
+  /// volume keeps max(w, w_min) ds). The storage A is the explicit step's, not fluid: with a
+  /// small w_min it gives closed and newly opened nodes time constants of tens of steps (about
+  /// 75 on A1_pump at 100 x 100, w_min 1 um, mu 2e-7 Pa s), and a node pressure that lags its
+  /// faces does work the volume does not pay for (docs/fluid.md: A1_pump with a body-fitted
+  /// well, kinetic energy 42% of the injection work without, 3.7% with). Off by default: it
+  /// speeds the flow into tight closed cracks beyond the cubic law at w_min.
+  bool storage_lag_floor = false;
   /// Without a well, the water particle whose node the pump feeds (-1: the well).
   std::int64_t source_particle = -1;
 
@@ -132,6 +141,13 @@ struct cubic_law_loading {
             Scalar(topo.faces[k]) * ds * dt * dt / (stiffness_safety * net.face_inertia);
         g.storage[k] = std::max(Scalar(0), need - v[k] / bulk_modulus);
         min_k_ = std::min(min_k_, v[k] / (v[k] / bulk_modulus + g.storage[k]));
+      }
+    }
+    if (storage_lag_floor) {
+      g.hydraulic_floor.assign(g.size(), Scalar(0));
+      for (std::size_t k = 0; k < g.size(); ++k) {
+        const Scalar c = v[k] / bulk_modulus + g.storage[k];
+        g.hydraulic_floor[k] = std::cbrt(12 * viscosity * topo.storage_length[k] * c / dt);
       }
     }
     remap(topo, g, v, keys);

@@ -50,6 +50,10 @@ struct flow_graph {
   /// where an explicit solid step could not carry water's stiffness (loading/cubic_law_loading).
   std::vector<Scalar> storage;
   std::vector<edge> edges;
+  /// Per node, m (empty: none): a floor on the aperture the node's links carry flow with (not on
+  /// its volume). A coupled model sets it where a numerical storage would otherwise make a node
+  /// slower than the step (cubic_law_loading::storage_lag_floor).
+  std::vector<Scalar> hydraulic_floor;
   /// The flow's width across an edge: 1 (per unit thickness) in 2D, the face width in 3D, m.
   Scalar face_width = 1;
 
@@ -124,7 +128,9 @@ struct cubic_law_flow {
   /// T_ij of an edge (m^2 / (Pa s) in 2D per unit thickness).
   [[nodiscard]] Scalar transmissibility(const flow_graph<Scalar>& g,
                                         const typename flow_graph<Scalar>::edge& e) const {
-    const Scalar wa = aperture(g.aperture[e.a]), wb = aperture(g.aperture[e.b]);
+    Scalar wa = aperture(g.aperture[e.a]), wb = aperture(g.aperture[e.b]);
+    if (!g.hydraulic_floor.empty())
+      wa = std::max(wa, g.hydraulic_floor[e.a]), wb = std::max(wb, g.hydraulic_floor[e.b]);
     const Scalar a3 = wa * wa * wa, b3 = wb * wb * wb;
     return g.face_width * 2 * a3 * b3 / ((a3 + b3) * 12 * viscosity * e.distance);
   }
