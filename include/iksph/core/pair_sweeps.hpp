@@ -3,6 +3,13 @@
 // accumulators that stay in registers. Measured on this project's AMD EPYC machine
 // (docs/performance.md): vectorising across neighbours (`omp simd`, gathers) and staging the
 // divisions into contiguous chunks were both slower or no faster; rows are ~24 entries.
+//
+// Skin entries (beyond the support: g_ij = 0, about 4 of 24 on the paper's lattice) are skipped.
+// This changes no result bit: with finite data such an entry adds +0 or -0 to each row sum, and
+// a sum that starts at +0 is never -0 (x + -0 = x, and +0 + -0 = +0), so the sums are unchanged.
+// For the same reason a pair's own sums (r^2, v_ij . dx, the stress times grad W) start at their
+// first term rather than at 0 + it: only the sign of a zero can differ, and that cannot reach a
+// row sum (nor r^2, a sum of squares); GCC 12 then emits 4 adds fewer per momentum entry in 2D.
 #pragma once
 
 #include <cstddef>
@@ -75,12 +82,12 @@ struct sweep_arrays {
 
 /// Velocity-gradient sum of a clean row: a = sum_j (v_j - v_i) (V_j g_ij dx)^T and, when
 /// `Moment`, m = -sum_j V_j g_ij dx dx^T (the correction's moment), with dx = x_i - x_j and
-/// g_ij = (1/r) dW/dr from `gradient(r2)` (0 outside the support). Writes g_ij to `g_out[q]`
-/// (rounded to G, the value both passes use).
+/// g_ij = (1/r) dW/dr from `gradient(r2)` (0 outside the support, r2 >= `support2`). Writes
+/// g_ij to `g_out[q]` (rounded to G, the value both passes use).
 template <bool Moment, int Dim, class Scalar, class G, class Gradient>
 void clean_velocity_gradient(const sweep_arrays<Scalar, Dim>& p, std::size_t i,
                              const index_type* row, std::size_t len, G* g_out,
-                             const Gradient& gradient, tensor_t<Scalar, Dim>& a,
+                             const Gradient& gradient, Scalar support2, tensor_t<Scalar, Dim>& a,
                              tensor_t<Scalar, Dim>& m) {
   Scalar xi[Dim], vi[Dim];
   for (int d = 0; d < Dim; ++d) xi[d] = p.x[Dim * i + d], vi[d] = p.v[Dim * i + d];
@@ -91,11 +98,15 @@ void clean_velocity_gradient(const sweep_arrays<Scalar, Dim>& p, std::size_t i,
   for (std::size_t q = 0; q < len; ++q) {
     const std::size_t j = row[q];
     Scalar dx[3] = {0, 0, 0}, dv[3] = {0, 0, 0};
-    Scalar r2 = 0;
     for (int d = 0; d < Dim; ++d) {
       dx[d] = xi[d] - p.x[Dim * j + d];
       dv[d] = p.v[Dim * j + d] - vi[d];
-      r2 += dx[d] * dx[d];
+    }
+    Scalar r2 = dx[0] * dx[0];  // a pair sum starts at its first term (top of file)
+    for (int d = 1; d < Dim; ++d) r2 += dx[d] * dx[d];
+    if (r2 >= support2) {  // skin: outside the support, adds exactly 0 (top of file)
+      g_out[q] = 0;
+      continue;
     }
     const G gq = static_cast<G>(gradient(r2));
     g_out[q] = gq;
@@ -182,16 +193,20 @@ template <class Viscous, int Dim, class Scalar, class G>
   for (std::size_t q = 0; q < len; ++q) {
     const std::size_t j = row[q];
     const Scalar g = static_cast<Scalar>(g_row[q]);
+    if (g == 0) continue;  // skin: outside the support, adds exactly 0 (top of file)
     Scalar dx[3] = {0, 0, 0}, gw[3] = {0, 0, 0}, f[3] = {0, 0, 0};
     for (int d = 0; d < Dim; ++d) dx[d] = xi[d] - p.x[Dim * j + d], gw[d] = g * dx[d];
-    for (int r = 0; r < Dim; ++r)
-      for (int k = 0; k < Dim; ++k)
-        f[r] += (si[r + Dim * k] + p.s[Dim * Dim * j + r + Dim * k]) * gw[k];
+    const Scalar* const sj = p.s + Dim * Dim * j;  // pair sums start at their first term
+    for (int r = 0; r < Dim; ++r) {
+      f[r] = (si[r] + sj[r]) * gw[0];
+      for (int k = 1; k < Dim; ++k) f[r] += (si[r + Dim * k] + sj[r + Dim * k]) * gw[k];
+    }
     if constexpr (Viscous::enabled) {
-      Scalar vr = 0, r2 = 0, vg = 0;
-      for (int d = 0; d < Dim; ++d) {
-        const Scalar vij = vi[d] - p.v[Dim * j + d];
-        vr += vij * dx[d], r2 += dx[d] * dx[d], vg += vij * gw[d];
+      Scalar vij[3] = {0, 0, 0};
+      for (int d = 0; d < Dim; ++d) vij[d] = vi[d] - p.v[Dim * j + d];
+      Scalar vr = vij[0] * dx[0], r2 = dx[0] * dx[0], vg = vij[0] * gw[0];
+      for (int d = 1; d < Dim; ++d) {
+        vr += vij[d] * dx[d], r2 += dx[d] * dx[d], vg += vij[d] * gw[d];
       }
       const Scalar pi = visc.viscous_pi(vr, r2, Scalar(0.5) * (rho_i + p.rho[j]));
       for (int d = 0; d < Dim; ++d) f[d] -= pi * gw[d];

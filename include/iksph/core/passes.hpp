@@ -52,7 +52,8 @@ void velocity_gradient_pass(E& e) {
     T a = T::Zero(), m = T::Zero(), mg = T::Zero();  // mg: moment of the failed neighbours
     bool ghosts = false;
     if (e.opt.clean_sweeps && e.clean(i)) {
-      clean_velocity_gradient<E::has_correction>(arrays, i, row, len, g_row, gradient, a, m);
+      clean_velocity_gradient<E::has_correction>(arrays, i, row, len, g_row, gradient, e.support2,
+                                                 a, m);
     } else {
       if constexpr (E::has_states) {
         if (e.frozen(i)) {
