@@ -18,8 +18,8 @@
 namespace {
 
 template <class T>
-void write_array(std::FILE* f, const std::vector<T>& a) {
-  if (!a.empty()) std::fwrite(a.data(), sizeof(T), a.size(), f);
+bool write_array(std::FILE* f, const std::vector<T>& a) {
+  return a.empty() || std::fwrite(a.data(), sizeof(T), a.size(), f) == a.size();
 }
 
 template <class Config>
@@ -34,20 +34,21 @@ void bm_golden(benchmark::State& state, const char* name, int cells, int steps) 
   if (dir == nullptr) return;
   const std::string path =
       std::string(dir) + "/golden_" + name + "_" + std::to_string(cells) + ".bin";
-  std::FILE* f = std::fopen(path.c_str(), "wb");
+  // Written to a temporary name and renamed: never a half-written golden file.
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) {
-    state.SkipWithError("cannot open the golden file");
+    state.SkipWithError(("cannot open " + tmp).c_str());
     return;
   }
-  write_array(f, ps.x);
-  write_array(f, ps.v);
-  write_array(f, ps.rho);
-  write_array(f, ps.p);
-  write_array(f, ps.tau);
-  write_array(f, ps.tau_zz);
-  write_array(f, ps.e);
-  write_array(f, ps.state);
-  std::fclose(f);
+  bool ok = write_array(f, ps.x) && write_array(f, ps.v) && write_array(f, ps.rho) &&
+            write_array(f, ps.p) && write_array(f, ps.tau) && write_array(f, ps.tau_zz) &&
+            write_array(f, ps.e) && write_array(f, ps.state);
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    state.SkipWithError(("cannot write " + path).c_str());
+  }
 }
 
 [[maybe_unused]] const bool registered = [] {

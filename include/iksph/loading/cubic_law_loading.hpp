@@ -147,7 +147,9 @@ struct cubic_law_loading {
       g.hydraulic_floor.assign(g.size(), Scalar(0));
       for (std::size_t k = 0; k < g.size(); ++k) {
         const Scalar c = v[k] / bulk_modulus + g.storage[k];
-        g.hydraulic_floor[k] = std::cbrt(12 * viscosity * topo.storage_length[k] * c / dt);
+        // ds / face_width: the link's length over its width (dx / 1 in 2D, dx^2 / dx in 3D).
+        g.hydraulic_floor[k] =
+            std::cbrt(12 * viscosity * (topo.storage_length[k] / g.face_width) * c / dt);
       }
     }
     remap(topo, g, v, keys);
