@@ -70,6 +70,8 @@ int check(const std::vector<std::string>& files, std::optional<int> resolution) 
       const run_outcome r = dispatch(s, o);
       if (const std::string w = criterion_length_warning(s); !w.empty())
         std::fprintf(stderr, "iksph check: %s\n", w.c_str());
+      if (const std::string w = storage_lag_warning(s); !w.empty())
+        std::fprintf(stderr, "iksph check: %s\n", w.c_str());
       std::printf(
           "%s: ok (%s: %d x %d particles = %zu + %zu boundary, dx %.4g m, %zu wells, %zu "
           "fractures, %s, %s, %s rule%s, %s)\n",

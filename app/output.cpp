@@ -369,6 +369,7 @@ void run_writer::write_summary(const run_summary& r) const {
     if (f.cubic_law) {
       fl.insert("viscosity_Pa_s", s.fluid_viscosity);
       fl.insert("min_aperture_m", s.fluid_min_aperture);
+      fl.insert("storage_lag_floor", f.storage_lag_floor);
       fl.insert("mass_balance_error", f.mass_balance_error);
       fl.insert("part_filled_nodes", static_cast<std::int64_t>(f.part_filled));
       fl.insert("remapped_volume_m2", f.remapped);

@@ -50,6 +50,7 @@ struct fluid_summary {
   double mass_balance_error = 0;  ///< |V_injected - content gained| / V_injected (cubic law)
   std::size_t part_filled = 0;    ///< nodes dry at p = 0 at the end (cubic law)
   double remapped = 0;  ///< m^2 moved by the remap of nodes whose members changed (cubic law)
+  bool storage_lag_floor = false;  ///< cubic_law_loading::storage_lag_floor (cubic law)
 };
 
 using event_type = iksph::fracture_event<double, 2>;

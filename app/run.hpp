@@ -171,6 +171,7 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
         f.bulk_modulus = sc.fluid_bulk_modulus;
         f.viscosity = sc.fluid_viscosity;
         f.min_aperture = sc.fluid_min_aperture;
+        f.storage_lag_floor = sc.fluid_storage_lag_floor;
         f.max_pressure = sc.max_pressure;
       }
     }
@@ -307,6 +308,7 @@ run_outcome run_scene(const scene_spec& sc, const run_options& opt) {
       f.mass_balance_error = l.cubic_law ? l.flow.mass_balance_error() : 0.0;
       f.part_filled = l.cubic_law ? l.flow.part_filled_nodes() : 0;
       f.remapped = l.cubic_law ? l.flow.remapped_volume() : 0.0;
+      f.storage_lag_floor = l.cubic_law && l.flow.storage_lag_floor;  // as the run used it
     }
   }
 #if defined(_OPENMP)

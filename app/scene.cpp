@@ -327,6 +327,19 @@ std::string criterion_length_warning(const scene_spec& s) {
          "local criterion, or >= 2 dx)";
 }
 
+std::string storage_lag_warning(const scene_spec& s) {
+  if (s.fluid_flow != flow_choice::cubic_law || s.fluid_storage_lag_floor) return {};
+  for (const auto& w : s.wells)
+    if (w.layout == well_layout_choice::rings)
+      return s.file.string() +
+             ": field 'fluid.storage_lag_floor': warning: cubic-law flow from a body-fitted well "
+             "(wells.layout = \"rings\") without the storage lag floor: nodes at the residual "
+             "aperture lag their faces and the flow makes energy (A1_pump at 100 x 100: kinetic "
+             "energy 41.7% of the injection work, 3.7% with the floor; docs/fluid.md): set "
+             "fluid.storage_lag_floor = true";
+  return {};
+}
+
 const char* to_string(kernel_choice k) { return kernels::name(static_cast<std::size_t>(k)); }
 const char* to_string(criterion_choice c) { return criteria::name(static_cast<std::size_t>(c)); }
 const char* to_string(pair_rule_choice p) { return pair_rules::name(static_cast<std::size_t>(p)); }
@@ -731,6 +744,11 @@ scene_spec read_scene(const std::filesystem::path& file) {
            "a field of fluid.flow = \"instant\" (with cubic_law every node's volume is measured, "
            "at least fluid.min_aperture times its face)",
            "remove fluid.initial_volume, or set fluid.min_aperture");
+    s.fluid_storage_lag_floor = r.boolean("storage_lag_floor", false);
+    if (s.fluid_storage_lag_floor && s.fluid_flow != flow_choice::cubic_law)
+      fail(file, line_of(*t->get("storage_lag_floor")), "fluid.storage_lag_floor",
+           "a field of fluid.flow = \"cubic_law\" (instant flow has no links to floor)",
+           "remove fluid.storage_lag_floor, or set fluid.flow = \"cubic_law\"");
     r.finish();
   }
   {  // [run]

@@ -142,6 +142,9 @@ struct scene_spec {
   flow_choice fluid_flow = flow_choice::instant;
   double fluid_viscosity = 1e-3;     ///< Pa s (flow = cubic_law)
   double fluid_min_aperture = 1e-6;  ///< m, residual hydraulic aperture (flow = cubic_law)
+  /// flow = cubic_law: links carry at least the aperture that fills a node within a step
+  /// (cubic_law_loading::storage_lag_floor; docs/fluid.md)
+  bool fluid_storage_lag_floor = false;
   // [run]
   std::size_t max_steps = 0;
   bool stop_at_nf_initiation = true;
@@ -190,6 +193,9 @@ void validate_geometry(const scene_spec& s);
 /// be resolved and initiation depends on dx again; l_c > 5 dx: the app has no hourglass control,
 /// and an overstressed tip's zero-energy mode unloads the average).
 std::string criterion_length_warning(const scene_spec& s);
+/// The warning of `iksph check` for cubic-law flow from a ring well without
+/// fluid.storage_lag_floor (empty when none).
+std::string storage_lag_warning(const scene_spec& s);
 
 /// Names used in files and messages (kernel, criterion, pair rule: the table's names).
 const char* to_string(kernel_choice k);

@@ -106,6 +106,15 @@ add_test(NAME app/criterion_length_warning
   COMMAND iksph_app check "${CMAKE_CURRENT_SOURCE_DIR}/criterion_length_small.toml")
 set_tests_properties(app/criterion_length_warning PROPERTIES LABELS app ENVIRONMENT "${_env}"
   PASS_REGULAR_EXPRESSION "field 'method.criterion_length': warning: l_c = 0.03 m is below 2 dx = 0.05 m")
+# --- `iksph check` warns of cubic-law flow from a ring well without fluid.storage_lag_floor -------
+# (scenes/studies/A1_pump.toml with layout = "rings", written here)
+file(READ "${_root}/scenes/studies/A1_pump.toml" _pump_scene)
+string(REPLACE "layout = \"lattice\"" "layout = \"rings\"" _pump_rings "${_pump_scene}")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/A1_pump_rings.toml" "${_pump_rings}")
+add_test(NAME app/storage_lag_warning
+  COMMAND iksph_app check "${CMAKE_CURRENT_BINARY_DIR}/A1_pump_rings.toml" --resolution 100)
+set_tests_properties(app/storage_lag_warning PROPERTIES LABELS app ENVIRONMENT "${_env}"
+  PASS_REGULAR_EXPRESSION "field 'fluid.storage_lag_floor': warning: cubic-law flow from a body-fitted well")
 # ... and when l_c > 5 dx (the app has no hourglass control; docs/validation.md)
 add_test(NAME app/criterion_length_large_warning
   COMMAND iksph_app check "${CMAKE_CURRENT_SOURCE_DIR}/criterion_length_large.toml")
@@ -206,18 +215,27 @@ if(IKSPH_APP_BUILT_ALL AND _py_json)
   # A pump instead of the prescribed pressure (loading.control = "volume", issue #17), with
   # instant flow (volume_control.toml) and with cubic-law flow (flow_control.toml): the run, then
   # check_volume.py on its pressure history and summary.json "fluid".
-  foreach(_pump IN ITEMS volume_control flow_control)
+  # flow_floor: flow_control.toml with [fluid] storage_lag_floor = true, written here (the flow's
+  # content balance must hold with the floor, and summary.json must say it was on).
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/flow_control.toml" _flow_scene)
+  string(REPLACE "\nflow = \"cubic_law\"" "\nstorage_lag_floor = true\nflow = \"cubic_law\""
+         _flow_floor "${_flow_scene}")
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/flow_floor.toml" "${_flow_floor}")
+  foreach(_pump IN ITEMS volume_control flow_control flow_floor)
     set(_pdir "${CMAKE_CURRENT_BINARY_DIR}/${_pump}")
     set(_flow "")
+    set(_scene "${CMAKE_CURRENT_SOURCE_DIR}/${_pump}.toml")
     if(_pump STREQUAL "flow_control")
       set(_flow cubic_law)
+    elseif(_pump STREQUAL "flow_floor")
+      set(_flow cubic_law_floor)
+      set(_scene "${CMAKE_CURRENT_BINARY_DIR}/flow_floor.toml")
     endif()
     add_test(NAME app/run_${_pump}
       COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
-              $<TARGET_FILE:iksph_app> run "${CMAKE_CURRENT_SOURCE_DIR}/${_pump}.toml"
-              --quiet --output "${_pdir}")
+              $<TARGET_FILE:iksph_app> run "${_scene}" --quiet --output "${_pdir}")
     set_tests_properties(app/run_${_pump} PROPERTIES LABELS app
-      FIXTURES_SETUP iksph_app_${_pump} PASS_REGULAR_EXPRESSION "${_pump}: [0-9]+ steps")
+      FIXTURES_SETUP iksph_app_${_pump} PASS_REGULAR_EXPRESSION "[a-z_]+: [0-9]+ steps")
     add_test(NAME app/${_pump}
       COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_volume.py" "${_pdir}" 5.0e-2
               ${_flow})

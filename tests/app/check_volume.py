@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The app under volume control (issue #17 item 1; docs/fluid.md).
 
-    check_volume.py RESULTS_DIR INJECTION_RATE [cubic_law]
+    check_volume.py RESULTS_DIR INJECTION_RATE [cubic_law | cubic_law_floor]
 
 Reads the run of tests/app/volume_control.toml: pressure_history.csv must carry the pumped,
 network and fluid volumes and the fluid bulk modulus used; the pumped volume grows as
@@ -10,8 +10,9 @@ the fluid never occupies more than the network (it is full, or dry at p = 0); th
 pressure above 1 MPa and, once the rock broke, the pressure fell below 0.9 of its maximum as the
 crack grew; summary.json's "fluid" block agrees with the last row. With `cubic_law` (the run of
 tests/app/flow_control.toml, [fluid] flow = "cubic_law"): summary.json says so, and the flow's
-content balance |V_injected - content gained| / V_injected is below 1e-9. Exit status 0 when all
-of it holds (standard library only)."""
+content balance |V_injected - content gained| / V_injected is below 1e-9. With `cubic_law_floor`
+(flow_control.toml with [fluid] storage_lag_floor = true) the same, and summary.json says the floor
+was on (without it: off). Exit status 0 when all of it holds (standard library only)."""
 import csv
 import json
 import sys
@@ -24,11 +25,13 @@ def fail(msg):
 
 
 def main(argv):
-    if len(argv) not in (3, 4) or (len(argv) == 4 and argv[3] != "cubic_law"):
+    if len(argv) not in (3, 4) or (len(argv) == 4
+                                   and argv[3] not in ("cubic_law", "cubic_law_floor")):
         print(__doc__, file=sys.stderr)
         return 2
     d, q = Path(argv[1]), float(argv[2])
     cubic_law = len(argv) == 4
+    floor = cubic_law and argv[3] == "cubic_law_floor"
     rows = list(csv.DictReader((d / "pressure_history.csv").read_text().splitlines()))
     for c in ("injected_volume_m2", "network_volume_m2", "fluid_volume_m2", "fluid_bulk_modulus_Pa"):
         if c not in rows[0]:
@@ -63,6 +66,9 @@ def main(argv):
         fail(f"summary.json injected {fl['injected_volume_m2']} != the last row's {got}")
     if fl.get("flow") != ("cubic_law" if cubic_law else "instant"):
         fail(f"summary.json fluid.flow is {fl.get('flow')!r}")
+    if cubic_law and fl.get("storage_lag_floor") is not floor:
+        fail(f"summary.json fluid.storage_lag_floor is {fl.get('storage_lag_floor')!r}, "
+             f"expected {floor}")
     if cubic_law and not fl["mass_balance_error"] < 1e-9:
         fail(f"the flow's content balance is off by {fl['mass_balance_error']:.3g}")
     if not 0 < fl["bulk_modulus_used_Pa"] <= fl["bulk_modulus_Pa"]:
