@@ -4,12 +4,14 @@
 // (docs/performance.md): vectorising across neighbours (`omp simd`, gathers) and staging the
 // divisions into contiguous chunks were both slower or no faster; rows are ~24 entries.
 //
-// Skin entries (beyond the support: g_ij = 0, about 4 of 24 on the paper's lattice) are skipped.
-// This changes no result bit: with finite data such an entry adds +0 or -0 to each row sum, and
-// a sum that starts at +0 is never -0 (x + -0 = x, and +0 + -0 = +0), so the sums are unchanged.
-// For the same reason a pair's own sums (r^2, v_ij . dx, the stress times grad W) start at their
-// first term rather than at 0 + it: only the sign of a zero can differ, and that cannot reach a
-// row sum (nor r^2, a sum of squares); GCC 12 then emits 4 adds fewer per momentum entry in 2D.
+// Skin entries (beyond the support: g_ij = 0, about 4 of 24 on the paper's lattice) are skipped
+// in the momentum sweep (g_ij from the cache) and computed with g_ij = 0 in the velocity-gradient
+// sweep. Neither changes a result bit: with finite data such an entry adds +0 or -0 to each row
+// sum, and a sum that starts at +0 is never -0 (x + -0 = x, and +0 + -0 = +0), so the sums are
+// unchanged. For the same reason a pair's own sums (r^2, v_ij . dx, the stress times grad W) start
+// at their first term rather than at 0 + it: only the sign of a zero can differ, and that cannot
+// reach a row sum (nor r^2, a sum of squares); GCC 12 then emits 4 adds fewer per momentum entry in
+// 2D.
 #pragma once
 
 #include <cstddef>
@@ -82,12 +84,14 @@ struct sweep_arrays {
 
 /// Velocity-gradient sum of a clean row: a = sum_j (v_j - v_i) (V_j g_ij dx)^T and, when
 /// `Moment`, m = -sum_j V_j g_ij dx dx^T (the correction's moment), with dx = x_i - x_j and
-/// g_ij = (1/r) dW/dr from `gradient(r2)` (0 outside the support, r2 >= `support2`). Writes
-/// g_ij to `g_out[q]` (rounded to G, the value both passes use).
+/// g_ij = (1/r) dW/dr from `gradient(r2)` (0 outside the support). Writes g_ij to `g_out[q]`
+/// (rounded to G, the value both passes use). Skin entries run the full body: `gradient` tests
+/// the support itself, and a second test here cost more than it saved (callgrind: 12.48 M
+/// instructions with it, 12.38 M without, session 16); they add +-0 (top of file).
 template <bool Moment, int Dim, class Scalar, class G, class Gradient>
 void clean_velocity_gradient(const sweep_arrays<Scalar, Dim>& p, std::size_t i,
                              const index_type* row, std::size_t len, G* g_out,
-                             const Gradient& gradient, Scalar support2, tensor_t<Scalar, Dim>& a,
+                             const Gradient& gradient, tensor_t<Scalar, Dim>& a,
                              tensor_t<Scalar, Dim>& m) {
   Scalar xi[Dim], vi[Dim];
   for (int d = 0; d < Dim; ++d) xi[d] = p.x[Dim * i + d], vi[d] = p.v[Dim * i + d];
@@ -104,10 +108,6 @@ void clean_velocity_gradient(const sweep_arrays<Scalar, Dim>& p, std::size_t i,
     }
     Scalar r2 = dx[0] * dx[0];  // a pair sum starts at its first term (top of file)
     for (int d = 1; d < Dim; ++d) r2 += dx[d] * dx[d];
-    if (r2 >= support2) {  // skin: outside the support, adds exactly 0 (top of file)
-      g_out[q] = 0;
-      continue;
-    }
     const G gq = static_cast<G>(gradient(r2));
     g_out[q] = gq;
     const Scalar vg = p.vol[j] * static_cast<Scalar>(gq);

@@ -52,8 +52,7 @@ void velocity_gradient_pass(E& e) {
     T a = T::Zero(), m = T::Zero(), mg = T::Zero();  // mg: moment of the failed neighbours
     bool ghosts = false;
     if (e.opt.clean_sweeps && e.clean(i)) {
-      clean_velocity_gradient<E::has_correction>(arrays, i, row, len, g_row, gradient, e.support2,
-                                                 a, m);
+      clean_velocity_gradient<E::has_correction>(arrays, i, row, len, g_row, gradient, a, m);
     } else {
       if constexpr (E::has_states) {
         if (e.frozen(i)) {

@@ -146,7 +146,7 @@ struct cubic_law_loading {
     if (storage_lag_floor) {
       g.hydraulic_floor.assign(g.size(), Scalar(0));
       for (std::size_t k = 0; k < g.size(); ++k) {
-        const Scalar c = v[k] / bulk_modulus + g.storage[k];
+        const Scalar c = compliance(g, v, k);
         // ds / face_width: the link's length over its width (dx / 1 in 2D, dx^2 / dx in 3D).
         g.hydraulic_floor[k] =
             std::cbrt(12 * viscosity * (topo.storage_length[k] / g.face_width) * c / dt);
@@ -215,6 +215,13 @@ struct cubic_law_loading {
     v("flow_node_key", s.node_key_, true), v("remapped", s.remapped_);
   }
 
+  // A node's compliance V / K_f + A (m^2 per Pa in 2D): the fluid's and the step's storage. The
+  // lag floor's capacity and remap's share of an imbalance.
+  [[nodiscard]] Scalar compliance(const flow_graph<Scalar>& g, const std::vector<Scalar>& v,
+                                  std::size_t i) const noexcept {
+    return v[i] / bulk_modulus + (g.storage.empty() ? Scalar(0) : g.storage[i]);
+  }
+
   // Each node's key: (its first member) * 2^21 + its size * 2 + 1 when it is open (its aperture
   // above 0), so a node whose members changed, or whose pair closed or opened, has another key.
   [[nodiscard]] static std::vector<std::int64_t> node_keys(
@@ -267,7 +274,7 @@ struct cubic_law_loading {
     };
     for (const auto& e : g.edges) root[find(std::uint32_t(e.a))] = find(std::uint32_t(e.b));
     auto storage = [&](std::size_t i) { return g.storage.empty() ? Scalar(0) : g.storage[i]; };
-    auto compliance = [&](std::size_t i) { return v[i] / bulk_modulus + storage(i); };
+    auto compliance = [&](std::size_t i) { return this->compliance(g, v, i); };
     std::vector<Scalar> imbalance(n, 0), c_same(n, 0), c_changed(n, 0), before(g.content);
     std::vector<std::uint8_t> touched(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
