@@ -4,8 +4,9 @@
 // step taken so the list is built), a row i heads a group when rows i .. i+3 have the same length
 // and row i+l's q-th entry is row i's plus l: the four rows then share one loop over q, lane l
 // taking particle i+l and neighbour j+l, every neighbour datum a contiguous load of four. The
-// group kernel here is a prototype in GCC/Clang vector extensions (portable across targets, no
-// intrinsics), computing per lane the library's arithmetic in the library's order
+// group kernel here is a prototype in GCC's vector extensions (portable across GCC's targets, no
+// intrinsics; __builtin_shuffle is GCC's, Clang spells it __builtin_shufflevector), computing per
+// lane the library's arithmetic in the library's order
 // (core/pair_sweeps.hpp clean_velocity_gradient, the cubic spline's gradient_over_r), so it must
 // give the same bits where the compiler contracts neither into FMAs (the default x86-64 build:
 // bitwise_same = 1). With -march=native the two contract differently and g, rounded to float,
