@@ -10,8 +10,9 @@
 // (core/pair_sweeps.hpp clean_velocity_gradient, the cubic spline's gradient_over_r), so it must
 // give the same bits where the compiler contracts neither into FMAs (the default x86-64 build:
 // bitwise_same = 1). With -march=native the two contract differently and g, rounded to float,
-// flips by one float ulp: about 1e-7 of the largest entry of any row; the check (a lane or index
-// bug gives O(1)) allows 1e-6 of it, and max_rel_diff reports it.
+// flips by one float ulp: about 1e-7 of the largest entry of any row; the check then (a lane or
+// index bug gives O(1)) allows 1e-6 of it, and max_rel_diff reports it. Without FMA (__FMA__ not
+// defined) it asks for identical bits.
 //   BM_vg_rows/N    the library's sweep over every clean row (the reference)
 //   BM_vg_groups/N  groups where they form, the library's sweep for the other clean rows
 // Counters: grouped (share of the rows in groups), entries per row. Self-check: the group path's
@@ -43,6 +44,8 @@ struct vg_case {
   std::vector<iksph::index_type> ind;
   std::vector<std::uint8_t> clean, lead;  // lead: row i heads a group of 4
   S h = 0, support2 = 0;
+  // The cubic spline's constants, computed once as cubic_spline<2> computes them.
+  S inv_h = 0, grad_s = 0, support = 0;
   std::size_t n = 0, grouped = 0;
 };
 
@@ -63,6 +66,9 @@ vg_case make_case(int cells) {
   c.ind.assign(nl.indices.begin(), nl.indices.end());
   c.h = s.policy().kernel.h();
   c.support2 = s.policy().kernel.support() * s.policy().kernel.support();
+  c.inv_h = S(1) / c.h;
+  const S sigma = S(10) * c.inv_h * c.inv_h / (S(7) * std::numbers::pi_v<S>);
+  c.grad_s = sigma * c.inv_h * c.inv_h, c.support = 2 * c.h;
   c.clean.assign(c.n, 0);
   for (std::size_t i = 0; i < c.n; ++i) {
     bool ok = ps.state[i] == 0;
@@ -99,10 +105,7 @@ void blend(v4d& out, const v4l& m, const v4d& a, const v4d& b) {
 void group_velocity_gradient(const vg_case& c, std::size_t i0, float* g, S* a) {
   const std::size_t len = c.off[i0 + 1] - c.off[i0];
   const iksph::index_type* row = c.ind.data() + c.off[i0];
-  // The cubic spline's constants, computed as cubic_spline<2> computes them.
-  const S inv_h = S(1) / c.h;
-  const S sigma = S(10) * inv_h * inv_h / (S(7) * std::numbers::pi_v<S>);
-  const S grad_s = sigma * inv_h * inv_h, support = 2 * c.h;
+  const S inv_h = c.inv_h, grad_s = c.grad_s, support = c.support;
   v4d xi0 = {0, 0, 0, 0}, xi1 = xi0, vi0 = xi0, vi1 = xi0;
   for (int l = 0; l < 4; ++l) {
     const std::size_t i = i0 + std::size_t(l);
@@ -151,10 +154,10 @@ void group_velocity_gradient(const vg_case& c, std::size_t i0, float* g, S* a) {
   }
 }
 
-void library_row(const vg_case& c, std::size_t i, float* g, S* a_out) {
+void library_row(const vg_case& c, const iksph::cubic_spline<2>& kernel, std::size_t i, float* g,
+                 S* a_out) {
   const iksph::detail::sweep_arrays<S, 2> arrays{c.x.data(), c.v.data(), c.vol.data(),
                                                  nullptr,    nullptr,    nullptr};
-  const iksph::cubic_spline<2> kernel(c.h);
   const S support2 = c.support2;
   const auto gradient = [&](S r2) -> S {
     if (r2 >= support2) return 0;
@@ -167,13 +170,14 @@ void library_row(const vg_case& c, std::size_t i, float* g, S* a_out) {
 }
 
 void sweep(const vg_case& c, bool groups, std::vector<float>& g, std::vector<S>& a) {
+  const iksph::cubic_spline<2> kernel(c.h);
   for (std::size_t i = 0; i < c.n;) {
     if (groups && c.lead[i]) {
       group_velocity_gradient(c, i, g.data() + c.off[i], a.data() + 4 * i);
       i += 4;
       continue;
     }
-    if (c.clean[i]) library_row(c, i, g.data() + c.off[i], a.data() + 4 * i);
+    if (c.clean[i]) library_row(c, kernel, i, g.data() + c.off[i], a.data() + 4 * i);
     ++i;
   }
 }
@@ -198,7 +202,12 @@ void bm_vg(benchmark::State& state, bool groups) {
   const double worst = ref > 0 ? d / ref : d;
   const bool same = std::memcmp(a.data(), a_ref.data(), a.size() * sizeof(S)) == 0 &&
                     std::memcmp(g.data(), g_ref.data(), g.size() * sizeof(float)) == 0;
-  if (!same && worst > 1e-6) {
+#if defined(__FMA__)
+  const bool ok = same || worst <= 1e-6;  // FMA contraction differs (top of file)
+#else
+  const bool ok = same;  // no FMA: the same arithmetic, the same bits
+#endif
+  if (!ok) {
     const std::string what =
         "the group path's velocity gradients differ from the library's rows by " +
         bench_groups_format(worst) + " of the largest entry";

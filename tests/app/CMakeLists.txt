@@ -225,17 +225,19 @@ if(IKSPH_APP_BUILT_ALL AND _py_json)
     set(_pdir "${CMAKE_CURRENT_BINARY_DIR}/${_pump}")
     set(_flow "")
     set(_scene "${CMAKE_CURRENT_SOURCE_DIR}/${_pump}.toml")
+    set(_scene_name ${_pump})
     if(_pump STREQUAL "flow_control")
       set(_flow cubic_law)
     elseif(_pump STREQUAL "flow_floor")
       set(_flow cubic_law_floor)
       set(_scene "${CMAKE_CURRENT_BINARY_DIR}/flow_floor.toml")
+      set(_scene_name flow_control)  # the scene it was written from
     endif()
     add_test(NAME app/run_${_pump}
       COMMAND "${CMAKE_COMMAND}" -E env OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive CI=1
               $<TARGET_FILE:iksph_app> run "${_scene}" --quiet --output "${_pdir}")
     set_tests_properties(app/run_${_pump} PROPERTIES LABELS app
-      FIXTURES_SETUP iksph_app_${_pump} PASS_REGULAR_EXPRESSION "[a-z_]+: [0-9]+ steps")
+      FIXTURES_SETUP iksph_app_${_pump} PASS_REGULAR_EXPRESSION "${_scene_name}: [0-9]+ steps")
     add_test(NAME app/${_pump}
       COMMAND "${_py_json}" "${CMAKE_CURRENT_SOURCE_DIR}/check_volume.py" "${_pdir}" 5.0e-2
               ${_flow})
