@@ -94,9 +94,8 @@ toml::table modes_table(const run_summary& r, const scene_spec& s) {
   const auto& m = r.modes;
   const auto& o = r.mode_options;
   const double dx = s.dx();
-  std::vector<const fracture_spec*> nfs;
-  for (const auto& f : s.fractures)
-    if (f.kind == fracture_kind::natural) nfs.push_back(&f);
+  std::vector<const fracture_spec*> nfs, hfs;
+  for (const auto& f : s.fractures) (f.kind == fracture_kind::natural ? nfs : hfs).push_back(&f);
   toml::table options{{"min_crack_length_dx", o.min_crack_length},
                       {"link_radius_dx", o.link_radius},
                       {"root_radius_dx", o.root_radius},
@@ -111,10 +110,14 @@ toml::table modes_table(const run_summary& r, const scene_spec& s) {
   toml::array cracks;
   for (const auto& c : m.cracks) cracks.push_back(crack_table(c, dx));
   toml::array hydraulic;
-  for (const auto& h : m.hydraulic)
-    hydraulic.push_back(toml::table{{"initiation", stamp_table(h.initiation)},
-                                    {"arms", static_cast<std::int64_t>(h.arms)},
-                                    {"branching", h.arms >= 2}});
+  for (std::size_t k = 0; k < m.hydraulic.size(); ++k) {
+    const auto& h = m.hydraulic[k];
+    toml::table t{{"initiation", stamp_table(h.initiation)},
+                  {"arms", static_cast<std::int64_t>(h.arms)},
+                  {"branching", h.arms >= 2}};
+    if (k < hfs.size()) t.insert("marking", to_string(hfs[k]->marking));
+    hydraulic.push_back(std::move(t));
+  }
   toml::array natural;
   for (std::size_t k = 0; k < m.natural.size(); ++k) {
     const auto& nf = m.natural[k];
@@ -124,6 +127,7 @@ toml::table modes_table(const run_summary& r, const scene_spec& s) {
                   {"arrested", nf.arrested}};
     if (k < nfs.size()) {
       t.insert("model", to_string(nfs[k]->model));
+      t.insert("marking", to_string(nfs[k]->marking));
       if (nfs[k]->model == nf_model_choice::weak_plane) {
         t.insert("cohesion_Pa", nfs[k]->cohesion);
         t.insert("tensile_strength_Pa", nfs[k]->tensile_strength);

@@ -102,9 +102,10 @@ inline iksph::scene::hfnf_model<> model_of(const scene_spec& sc, double support)
                                  ? iksph::scene::well_layout::rings
                                  : iksph::scene::well_layout::lattice);
   }
-  for (const auto& f : sc.fractures)
+  for (const auto& f : sc.fractures)  // one_row: the band one lattice spacing across the line
     (f.kind == fracture_kind::hydraulic ? m.network.hydraulic : m.network.natural)
-        .push_back({vec(f.from[0], f.from[1]), vec(f.to[0], f.to[1])});
+        .push_back({vec(f.from[0], f.from[1]), vec(f.to[0], f.to[1]),
+                    f.marking == marking_choice::one_row ? m.dx : 0.0});
   m.search_radius_dx = sc.search_radius;
   m.sigma_x = sc.sigma_x;
   m.sigma_y = sc.sigma_y;

@@ -347,6 +347,9 @@ const char* to_string(contact_choice c) { return contact_names.at(static_cast<st
 const char* to_string(nf_model_choice m) {
   return m == nf_model_choice::weak_plane ? "weak_plane" : "open_slot";
 }
+const char* to_string(marking_choice m) {
+  return m == marking_choice::one_row ? "one_row" : "search";
+}
 const char* to_string(rate_unit_choice u) {
   return u == rate_unit_choice::pascal_per_step ? "Pa/step" : "Pa/s";
 }
@@ -645,6 +648,9 @@ scene_spec read_scene(const std::filesystem::path& file) {
       if (std::hypot(f.to[0] - f.from[0], f.to[1] - f.from[1]) <= 0)
         fail(file, r.line(), r.field("to"), "the fracture has zero length",
              "two distinct end points");
+      f.marking = r.choice("marking", {"search", "one_row"}, "search") == "one_row"
+                      ? marking_choice::one_row
+                      : marking_choice::search;
       // A natural fracture's model (scene::natural_fracture_properties).
       auto key_line = [&](const char* key) {
         return fs[k]->get(key) ? line_of(*fs[k]->get(key)) : r.line();

@@ -31,6 +31,9 @@ enum class pair_rule_choice : std::size_t {};
 enum class contact_choice : std::size_t { none = 0, coulomb = 1 };
 /// [[fractures]] model of a natural fracture (iksph::scene::natural_fracture_model).
 enum class nf_model_choice { open_slot, weak_plane };
+/// What the domain search marks of a fracture: the paper's search (every particle within
+/// search_radius dx) or one particle across the line (scene::segment::width = dx).
+enum class marking_choice { search, one_row };
 /// Unit of the loading rate.
 enum class rate_unit_choice { pascal_per_step, pascal_per_second };
 /// Kind of a fracture: hydraulic ones hold water at set-up, natural ones are dry.
@@ -63,6 +66,7 @@ struct well_spec {
 struct fracture_spec {
   fracture_kind kind = fracture_kind::natural;
   point from{}, to{};
+  marking_choice marking = marking_choice::search;
   // Natural fractures only (scene::natural_fracture_properties; defaults the paper's open slot).
   nf_model_choice model = nf_model_choice::open_slot;
   double cohesion = 0;          ///< c_NF, Pa (weak plane)
@@ -203,6 +207,7 @@ const char* to_string(criterion_choice c);
 const char* to_string(pair_rule_choice p);
 const char* to_string(contact_choice c);
 const char* to_string(nf_model_choice m);
+const char* to_string(marking_choice m);
 const char* to_string(rate_unit_choice u);
 const char* to_string(fracture_kind k);
 const char* to_string(well_layout_choice l);

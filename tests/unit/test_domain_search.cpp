@@ -164,6 +164,86 @@ TEST_CASE("mark_domain: the band width matches the search radius", "[domain]") {
   CHECK(std::abs(double(n) - stadium) <= 2 * 0.4 / dx);
 }
 
+TEST_CASE("mark_domain: a segment with row_spacing dx is one particle across wherever it lies",
+          "[domain]") {
+  // The paper's search (row_spacing 0, d = 0.6 dx) marks both rows of a line midway between two
+  // (y = 0.5 on this plate). With row_spacing = dx it marks the band -dx/2 < n . (x - a) / l1
+  // <= dx/2 only, l1 = |n_x| + |n_y|: the 4-connected digital line. Such a band holds l1 / dx
+  // lattice sites per metre of line for any slope and offset, and between 1 and 2 per column
+  // (row) when the line is nearer the horizontal (vertical), with consecutive sites sharing an
+  // edge. It reaches d = 0.6 dx past each end along the line, so a segment of length L marks
+  // about (L + 1.2 dx) l1 / dx particles; the count of sites of a thin band differs from its mean
+  // by less than one per end and one for the slope's rounding (a Sturmian sequence): 3 in all.
+  const double dx = 0.01, d = 0.6 * dx, L = 0.2;
+  using seg = iksph::scene::segment<double>;
+  for (const double theta : {0.0, 30 * deg, 45 * deg, 50 * deg, 90 * deg, 135 * deg}) {
+    for (const double offset : {0.0, 0.1, 0.25, 0.5, 0.73}) {  // of dx, across the line
+      const vec2 t(std::cos(theta), std::sin(theta)), n(-t[1], t[0]);
+      const double l1 = std::abs(n[0]) + std::abs(n[1]);
+      const vec2 a = vec2(0.4, 0.4) + offset * dx * n;
+      auto b = unit_plate();
+      iksph::scene::fracture_network<double> net;
+      net.hydraulic.push_back(seg{a, a + L * t, dx});
+      const auto marks = iksph::scene::mark_domain(b.particles, net, d, 0.25 * dx);
+      std::size_t count = 0, outside = 0, isolated = 0;
+      std::vector<vec2> marked;
+      for (std::size_t i = 0; i < b.particles.n_real; ++i) {
+        if (marks.kind[i] != mark_kind::hydraulic) continue;
+        ++count;
+        marked.push_back(b.particles.x[i]);
+        const double s = n.dot(b.particles.x[i] - a) / l1;
+        outside += !(s > -dx / 2 - 1e-12 && s <= dx / 2 + 1e-12);
+      }
+      // 4-connected: every marked site has a marked lattice neighbour at distance dx.
+      for (const auto& p : marked) {
+        bool edge = false;
+        for (const auto& q : marked) edge = edge || std::abs((p - q).norm() - dx) < 1e-9;
+        isolated += !edge;
+      }
+      const double expect = (L + 2 * d) * l1 / dx;
+      INFO("theta " << theta / deg << " deg, offset " << offset << " dx: " << count
+                    << " particles marked, (L + 1.2 dx) l1 / dx = " << expect);
+      CHECK(outside == 0);
+      CHECK(isolated == 0);
+      CHECK(std::abs(double(count) - expect) <= 3);
+    }
+  }
+  // The line y = 0.5 between two rows: the search marks both, row_spacing dx only the row
+  // above (y = 0.505), for a segment along +x and along -x alike.
+  for (const double dir : {1.0, -1.0}) {
+    auto b0 = unit_plate(), b1 = unit_plate();
+    iksph::scene::fracture_network<double> n0, n1;
+    n0.hydraulic.push_back(seg{vec2(0.5, 0.5), vec2(0.5 + dir * 0.2, 0.5)});
+    n1.hydraulic.push_back(seg{vec2(0.5, 0.5), vec2(0.5 + dir * 0.2, 0.5), dx});
+    const auto m0 = iksph::scene::mark_domain(b0.particles, n0, d, 0.25 * dx);
+    const auto m1 = iksph::scene::mark_domain(b1.particles, n1, d, 0.25 * dx);
+    std::size_t rows0 = 0, rows1 = 0, wrong_row = 0;
+    for (std::size_t i = 0; i < b0.particles.n_real; ++i) {
+      rows0 += m0.kind[i] == mark_kind::hydraulic;
+      if (m1.kind[i] != mark_kind::hydraulic) continue;
+      ++rows1;
+      wrong_row += std::abs(b1.particles.x[i][1] - (0.5 + dx / 2)) > 1e-9;
+    }
+    // The search reaches sqrt(0.6^2 - 0.5^2) dx = 0.33 dx past the ends on each row: 20 sites a
+    // row (x = 0.505 ... 0.695 along +x); the band 0.6 dx along the line: 22 (0.495 ... 0.705).
+    CHECK(rows0 == 40);
+    CHECK(rows1 == 22);
+    CHECK(wrong_row == 0);
+  }
+  // The band does not depend on the segment's direction: a -> b and b -> a mark the same sites.
+  for (const double theta : {0.0, 30 * deg, 50 * deg, 90 * deg, 135 * deg}) {
+    const vec2 a(0.4, 0.4), b = a + L * vec2(std::cos(theta), std::sin(theta));
+    auto p0 = unit_plate(), p1 = unit_plate();
+    iksph::scene::fracture_network<double> n0, n1;
+    n0.natural.push_back(seg{a, b, dx});
+    n1.natural.push_back(seg{b, a, dx});
+    const auto m0 = iksph::scene::mark_domain(p0.particles, n0, d, 0.25 * dx);
+    const auto m1 = iksph::scene::mark_domain(p1.particles, n1, d, 0.25 * dx);
+    INFO("theta " << theta / deg << " deg");
+    CHECK(m0.kind == m1.kind);
+  }
+}
+
 TEST_CASE("mark_domain: a particle claimed by a natural and a hydraulic fracture is water",
           "[domain]") {
   const double dx = 0.01, d = 1.5 * dx;
@@ -234,6 +314,11 @@ TEST_CASE("mark_domain: a primitive outside the domain, or a bad radius, throws 
     require_throws_naming([&] { iksph::scene::mark_domain(b.particles, n, d, sp); }, "radius");
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double bad : {-0.01, nan}) {
+    net_t n = good;
+    n.natural[1].row_spacing = bad;
+    require_throws_naming([&] { iksph::scene::mark_domain(b.particles, n, d, sp); }, "row_spacing");
+  }
   for (const double bad : {0.0, -0.01, nan}) {
     require_throws_naming([&] { iksph::scene::mark_domain(b.particles, good, bad, sp); },
                           "search_radius");

@@ -46,13 +46,6 @@ struct natural_fracture_properties {
   }
 };
 
-/// Unit normal of a segment (2D).
-template <class Scalar>
-[[nodiscard]] vector_t<Scalar, 2> segment_normal(const segment<Scalar>& s) {
-  const vector_t<Scalar, 2> d = s.b - s.a;
-  return vector_t<Scalar, 2>(-d[1], d[0]).normalized();
-}
-
 /// Gives `contact` (e.g. coulomb_contact<2>, contact/coulomb.hpp) the planes of the set-up
 /// fractures of `sc`: a well's water particles are cavities, a hydraulic fracture's a crack
 /// along it (residual friction), a natural fracture's by `nf` (one entry for every NF, or one

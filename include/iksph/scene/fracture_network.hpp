@@ -15,11 +15,29 @@
 
 namespace iksph::scene {
 
-/// A straight fracture between two end points, m (2D).
+/// A straight fracture between two end points, m (2D). `row_spacing` > 0 (the lattice spacing
+/// dx) narrows what the domain search marks (mark_domain) to one particle across the line: the
+/// half-open band -dx/2 < m . (x - a) / (|m_x| + |m_y|) <= dx/2, m the line's unit normal that
+/// points up (or right, for a vertical line) whichever way the segment runs: the lattice's
+/// 4-connected digital line. A horizontal line marks one row wherever it lies (the row above,
+/// for a line midway between two); an oblique one a staircase whose steps share an edge, so no
+/// nearest-neighbour pair of intact particles straddles it. The paper's search (row_spacing 0)
+/// marks two rows when the line runs midway between two, and the tip then carries almost no
+/// stress (docs/fluid.md). The band does not depend on the segment's direction, so two slits
+/// from a well along +x and -x take the same row: mirror images, without the couple that slits
+/// one row apart at their two tips would put on the plate.
 template <class Scalar = double>
 struct segment {
   vector_t<Scalar, 2> a, b;
+  Scalar row_spacing = 0;  ///< m; 0: every particle within the search radius (paper Sect. 4.1)
 };
+
+/// Unit normal of a segment: its direction b - a turned by +90 deg.
+template <class Scalar>
+[[nodiscard]] vector_t<Scalar, 2> segment_normal(const segment<Scalar>& s) {
+  const vector_t<Scalar, 2> d = s.b - s.a;
+  return vector_t<Scalar, 2>(-d[1], d[0]).normalized();
+}
 
 /// An injection well: a circle, m (2D).
 template <class Scalar = double>
@@ -74,13 +92,14 @@ std::vector<vector_t<Scalar, 2>> search_points(const well<Scalar>& w, Scalar spa
 /// Particle Domain Searching Method (paper Sect. 4.1): search points are put
 /// along every primitive with spacing `point_spacing` (must be below the
 /// particle spacing); every real particle within `search_radius` of a search
-/// point is marked. Wells are also filled (particles inside the circle are
-/// water too: the well holds the fluid). Wells and hydraulic fractures set
-/// the particle state to water, natural fractures to damaged (a particle
-/// claimed by both stays water). Throws std::invalid_argument naming the
-/// field when the particle set is empty, a primitive leaves the particles' bounding box
-/// (the domain), a primitive marks no particle (it lies in a hole, or the search radius is
-/// too small), or a radius or spacing is not finite and positive. Nothing is marked then.
+/// point is marked. A segment of `row_spacing` > 0 marks its band instead (segment), from
+/// `search_radius` before its first end to `search_radius` past its second. Wells are also filled
+/// (particles inside the circle are water too: the well holds the fluid). Wells and hydraulic
+/// fractures set the particle state to water, natural fractures to damaged (a particle claimed by
+/// both stays water). Throws std::invalid_argument naming the field when the particle set is empty,
+/// a primitive leaves the particles' bounding box (the domain), a primitive marks no particle (it
+/// lies in a hole, or the search radius is too small), a radius or spacing is not finite and
+/// positive, or a segment's `row_spacing` is not finite and >= 0. Nothing is marked then.
 template <class Scalar>
 domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Scalar>& net,
                          Scalar search_radius, Scalar point_spacing) {
@@ -94,6 +113,11 @@ domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Sca
     if (!(w.radius > 0) || !std::isfinite(w.radius) || !w.centre.allFinite())
       throw std::invalid_argument(
           "mark_domain: well 'radius' must be finite and > 0 m and its 'centre' finite");
+  for (const auto* list : {&net.hydraulic, &net.natural})
+    for (const auto& sg : *list)
+      if (!(sg.row_spacing >= 0) || !std::isfinite(sg.row_spacing))
+        throw std::invalid_argument(
+            "mark_domain: a fracture's 'row_spacing' must be finite and >= 0 m (0: no band)");
   vector_t<Scalar, 2> lo = ps.x[0], hi = ps.x[0];
   for (std::size_t i = 0; i < ps.n_real; ++i) {
     lo = lo.cwiseMin(ps.x[i]);
@@ -105,16 +129,30 @@ domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Sca
   domain_marks marks{std::vector<mark_kind>(ps.n_real, mark_kind::none),
                      std::vector<std::int32_t>(ps.n_real, -1)};
   const Scalar r2 = search_radius * search_radius;
+  // A segment of row_spacing dx > 0 marks its band, -dx/2 < m . (x - a) / (|m_x| + |m_y|) <=
+  // dx/2 (m the upward normal), from the search radius before `a` to the search radius past `b`
+  // along the line. The band is shifted by 1e-6 dx so that a lattice site on its edge (a line
+  // midway between two rows) falls on one side whatever the round-off of its coordinates.
+  auto in_band = [search_radius](const segment<Scalar>& sg, const vector_t<Scalar, 2>& x) {
+    const Scalar dx = sg.row_spacing, len = (sg.b - sg.a).norm();
+    vector_t<Scalar, 2> m = segment_normal(sg);
+    if (m[1] < 0 || (m[1] == 0 && m[0] < 0)) m = -m;
+    const Scalar s = m.dot(x - sg.a) / m.template lpNorm<1>() - Scalar(1e-6) * dx;
+    const Scalar t = (sg.b - sg.a).dot(x - sg.a) / len;
+    return -dx / 2 < s && s <= dx / 2 && t >= -search_radius && t <= len + search_radius;
+  };
   auto mark = [&](const std::vector<vector_t<Scalar, 2>>& pts, mark_kind kind, std::int32_t idx,
-                  const char* field) {
+                  const char* field, const segment<Scalar>* sg) {
     for (const auto& p : pts)
       if (!inside(p))
         throw std::invalid_argument(std::string("mark_domain: a point of '") + field +
                                     "' lies outside the particles' domain");
+    const bool band = sg && sg->row_spacing > 0;
     bool any = false;
     for (std::size_t i = 0; i < ps.n_real; ++i) {
-      bool hit = false;
-      for (const auto& p : pts) hit = hit || (ps.x[i] - p).squaredNorm() <= r2;
+      bool hit = band && in_band(*sg, ps.x[i]);
+      if (!band)
+        for (const auto& p : pts) hit = hit || (ps.x[i] - p).squaredNorm() <= r2;
       if (!hit) continue;
       any = true;
       if (marks.kind[i] != mark_kind::none && kind == mark_kind::natural) continue;
@@ -129,13 +167,13 @@ domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Sca
   };
   for (std::size_t k = 0; k < net.natural.size(); ++k)
     mark(search_points(net.natural[k], point_spacing), mark_kind::natural, std::int32_t(k),
-         "natural");
+         "natural", &net.natural[k]);
   for (std::size_t k = 0; k < net.hydraulic.size(); ++k)
     mark(search_points(net.hydraulic[k], point_spacing), mark_kind::hydraulic, std::int32_t(k),
-         "hydraulic");
+         "hydraulic", &net.hydraulic[k]);
   for (std::size_t k = 0; k < net.wells.size(); ++k) {
     const auto& w = net.wells[k];
-    mark(search_points(w, point_spacing), mark_kind::well, std::int32_t(k), "wells");
+    mark(search_points(w, point_spacing), mark_kind::well, std::int32_t(k), "wells", nullptr);
     for (std::size_t i = 0; i < ps.n_real; ++i)
       if ((ps.x[i] - w.centre).squaredNorm() <= w.radius * w.radius) {
         marks.kind[i] = mark_kind::well;
