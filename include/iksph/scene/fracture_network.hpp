@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -89,6 +90,32 @@ std::vector<vector_t<Scalar, 2>> search_points(const well<Scalar>& w, Scalar spa
   return pts;
 }
 
+namespace detail {
+
+/// Whether a site lies in the band of a segment of row_spacing dx > 0 (segment): -dx/2 <
+/// m . (x - a) / (|m_x| + |m_y|) <= dx/2 with m the upward normal, from `reach` before `a` to
+/// `reach` past `b` along the line. The band is shifted by 1e-6 dx so that a lattice site on its
+/// edge (a line midway between two rows) falls on one side whatever the round-off of its
+/// coordinates.
+template <class Scalar>
+struct segment_band {
+  segment_band(const segment<Scalar>& sg, Scalar reach)
+      : a(sg.a), ab(sg.b - sg.a), dx(sg.row_spacing), len(ab.norm()), reach(reach) {
+    m = segment_normal(sg);
+    if (m[1] < 0 || (m[1] == 0 && m[0] < 0)) m = -m;
+    l1 = m.template lpNorm<1>();
+  }
+  [[nodiscard]] bool operator()(const vector_t<Scalar, 2>& x) const {
+    const Scalar s = m.dot(x - a) / l1 - Scalar(1e-6) * dx;
+    const Scalar t = ab.dot(x - a) / len;
+    return -dx / 2 < s && s <= dx / 2 && t >= -reach && t <= len + reach;
+  }
+  vector_t<Scalar, 2> a, ab, m;
+  Scalar dx, len, reach, l1 = 1;
+};
+
+}  // namespace detail
+
 /// Particle Domain Searching Method (paper Sect. 4.1): search points are put
 /// along every primitive with spacing `point_spacing` (must be below the
 /// particle spacing); every real particle within `search_radius` of a search
@@ -129,18 +156,6 @@ domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Sca
   domain_marks marks{std::vector<mark_kind>(ps.n_real, mark_kind::none),
                      std::vector<std::int32_t>(ps.n_real, -1)};
   const Scalar r2 = search_radius * search_radius;
-  // A segment of row_spacing dx > 0 marks its band, -dx/2 < m . (x - a) / (|m_x| + |m_y|) <=
-  // dx/2 (m the upward normal), from the search radius before `a` to the search radius past `b`
-  // along the line. The band is shifted by 1e-6 dx so that a lattice site on its edge (a line
-  // midway between two rows) falls on one side whatever the round-off of its coordinates.
-  auto in_band = [search_radius](const segment<Scalar>& sg, const vector_t<Scalar, 2>& x) {
-    const Scalar dx = sg.row_spacing, len = (sg.b - sg.a).norm();
-    vector_t<Scalar, 2> m = segment_normal(sg);
-    if (m[1] < 0 || (m[1] == 0 && m[0] < 0)) m = -m;
-    const Scalar s = m.dot(x - sg.a) / m.template lpNorm<1>() - Scalar(1e-6) * dx;
-    const Scalar t = (sg.b - sg.a).dot(x - sg.a) / len;
-    return -dx / 2 < s && s <= dx / 2 && t >= -search_radius && t <= len + search_radius;
-  };
   auto mark = [&](const std::vector<vector_t<Scalar, 2>>& pts, mark_kind kind, std::int32_t idx,
                   const char* field, const segment<Scalar>* sg) {
     for (const auto& p : pts)
@@ -148,9 +163,11 @@ domain_marks mark_domain(particle_set<2, Scalar>& ps, const fracture_network<Sca
         throw std::invalid_argument(std::string("mark_domain: a point of '") + field +
                                     "' lies outside the particles' domain");
     const bool band = sg && sg->row_spacing > 0;
+    std::optional<detail::segment_band<Scalar>> in_band;
+    if (band) in_band.emplace(*sg, search_radius);
     bool any = false;
     for (std::size_t i = 0; i < ps.n_real; ++i) {
-      bool hit = band && in_band(*sg, ps.x[i]);
+      bool hit = band && (*in_band)(ps.x[i]);
       if (!band)
         for (const auto& p : pts) hit = hit || (ps.x[i] - p).squaredNorm() <= r2;
       if (!hit) continue;
