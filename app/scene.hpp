@@ -32,7 +32,7 @@ enum class contact_choice : std::size_t { none = 0, coulomb = 1 };
 /// [[fractures]] model of a natural fracture (iksph::scene::natural_fracture_model).
 enum class nf_model_choice { open_slot, weak_plane };
 /// What the domain search marks of a fracture: the paper's search (every particle within
-/// search_radius dx) or one particle across the line (scene::segment::width = dx).
+/// search_radius dx) or one particle across the line (scene::segment::row_spacing = dx).
 enum class marking_choice { search, one_row };
 /// Unit of the loading rate.
 enum class rate_unit_choice { pascal_per_step, pascal_per_second };
