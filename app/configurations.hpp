@@ -166,7 +166,10 @@ struct moving_coulomb {
   using contact_type = iksph::coulomb_contact<2>;
   static type make(const scene_spec& s) { return type(s.shield_radius); }
   static contact_type make_contact(const scene_spec& s) {
-    return contact_type(s.residual_friction_angle_deg);
+    contact_type c(s.residual_friction_angle_deg);
+    if (s.tip_toughness > 0)
+      c.set_tip_toughness(s.tip_toughness, s.young / (1 - s.poisson * s.poisson));
+    return c;
   }
 };
 

@@ -351,9 +351,11 @@ void run_writer::write_summary(const run_summary& r) const {
                    {"characteristic_loads", std::move(loads)},
                    {"interaction_modes", std::move(modes)},
                    {"modes", modes_table(r, s)}};
-  if (s.contact != contact_choice::none)
+  if (s.contact != contact_choice::none) {
     root["configuration"].as_table()->insert("residual_friction_angle_deg",
                                              s.residual_friction_angle_deg);
+    root["configuration"].as_table()->insert("tip_toughness_Pa_m05", s.tip_toughness);
+  }
   if (r.fluid.volume_control) {  // loading.control = "volume" (loading/volume_control.hpp)
     const auto& f = r.fluid;
     root.insert("fluid", toml::table{{"control", "volume"},

@@ -514,6 +514,13 @@ scene_spec read_scene(const std::filesystem::path& file) {
            "the friction of cracks grown in the run needs a contact model, but method.contact = "
            "\"none\"",
            "a number in [0, 89] deg with method.contact = \"coulomb\"");
+    const bool tip_given = t && t->contains("tip_toughness");
+    s.tip_toughness = r.number("tip_toughness", non_negative("Pa m^0.5 (0 = off)", 1e9), 0.0);
+    if (tip_given && s.tip_toughness > 0 && s.contact == contact_choice::none)
+      fail(file, line_of(*t->get("tip_toughness")), "method.tip_toughness",
+           "crack tips read their stress intensity from the contact model's face partners, but "
+           "method.contact = \"none\"",
+           "0 (off), or a number in (0, 1e9] Pa m^0.5 with method.contact = \"coulomb\"");
     s.criterion_length =
         r.number("criterion_length", non_negative("m (0 = local, the paper)", 10), 0.0);
     s.criterion_at_wall = r.choice("criterion_at", {"particle", "wall"}, "particle") == "wall";

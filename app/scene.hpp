@@ -101,6 +101,9 @@ struct scene_spec {
   pair_rule_choice pair_rule{};                   ///< default: paper, no contact
   contact_choice contact = contact_choice::none;  ///< [method] contact (pair_rule's entry has it)
   double residual_friction_angle_deg = 30;        ///< phi_r of cracks grown with contact, deg
+  /// K_Ic of the crack tips, Pa m^0.5 (core/tip_pass.hpp; contact only); 0 = off (the criterion
+  /// alone, as the paper).
+  double tip_toughness = 0;
   /// l_c, m: the criterion on the stress averaged over l_c (fracture/regularised.hpp); 0 =
   /// local (the paper). Physical: not rescaled by apply_resolution.
   double criterion_length = 0;

@@ -34,6 +34,15 @@ TEST_CASE("coulomb_contact refuses bad parameters, naming them", "[contact]") {
   CHECK_THROWS_WITH(c.set_crack_plane(4, 7, V(0, 1)), Catch::Contains("not a real particle"));
   CHECK_THROWS_WITH(c.set_crack_plane(4, 1, V(0, 0)), Catch::Contains("normal"));
   CHECK_THROWS_WITH(c.setup(5), Catch::Contains("5 real particles"));
+  // The crack-tip rule (core/tip_pass.hpp): off by default, K_Ic and E' finite and > 0.
+  CHECK(c.tip_toughness() == 0);
+  CHECK_THROWS_WITH(c.set_tip_toughness(0, 17e9), Catch::Contains("tip_toughness"));
+  CHECK_THROWS_WITH(c.set_tip_toughness(-1e6, 17e9), Catch::Contains("tip_toughness"));
+  CHECK_THROWS_WITH(c.set_tip_toughness(1.5e6, 0), Catch::Contains("plane_modulus"));
+  CHECK_THROWS_WITH(c.set_tip_toughness(1.5e6, std::nan("")), Catch::Contains("plane_modulus"));
+  c.set_tip_toughness(1.5e6, 17.3e9);
+  CHECK(c.tip_toughness() == 1.5e6);
+  CHECK(c.plane_modulus() == 17.3e9);
 }
 
 TEST_CASE("coulomb_contact's return map: no tension, friction on the plane", "[contact]") {

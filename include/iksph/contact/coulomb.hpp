@@ -81,6 +81,27 @@ struct coulomb_contact {
           std::to_string(phi_r_) + ")");
   }
 
+  /// Crack tips grow at the rock's toughness (core/tip_pass.hpp): the intact particle ahead of
+  /// an open crack's end fails in tension when the stress intensity read from the openings
+  /// behind the end (LEFM's w = (8 K / E') sqrt(r / (2 pi)), fitted 1.5-3.5 dx behind the tip)
+  /// reaches `k_ic` (Pa m^0.5, > 0); `plane_modulus` is E' = E / (1 - nu^2) in 2D (Pa, > 0).
+  /// Off by default (k_ic = 0): the fracture criterion alone decides, as before.
+  void set_tip_toughness(Scalar k_ic, Scalar plane_modulus) {
+    if (!(k_ic > 0 && std::isfinite(k_ic)))
+      throw std::invalid_argument(
+          "coulomb_contact::set_tip_toughness: 'tip_toughness' must be finite and > 0 Pa m^0.5 "
+          "(got " +
+          std::to_string(k_ic) + ")");
+    if (!(plane_modulus > 0 && std::isfinite(plane_modulus)))
+      throw std::invalid_argument(
+          "coulomb_contact::set_tip_toughness: 'plane_modulus' must be finite and > 0 Pa (got " +
+          std::to_string(plane_modulus) + ")");
+    k_ic_ = k_ic, e_prime_ = plane_modulus;
+  }
+  /// K_Ic of the tips, Pa m^0.5 (0: off), and E', Pa.
+  [[nodiscard]] Scalar tip_toughness() const noexcept { return k_ic_; }
+  [[nodiscard]] Scalar plane_modulus() const noexcept { return e_prime_; }
+
   [[nodiscard]] Scalar residual_friction_angle() const noexcept { return phi_r_; }
   [[nodiscard]] Scalar residual_friction() const noexcept {
     return std::tan(phi_r_ * Scalar(3.14159265358979323846) / 180);
@@ -299,6 +320,7 @@ struct coulomb_contact {
   }
 
   Scalar phi_r_;
+  Scalar k_ic_ = 0, e_prime_ = 0;
   std::vector<std::uint8_t> kind_, open_;
   std::vector<vector_type> normal_;
   std::vector<Scalar> mu_, c_, t_;

@@ -123,6 +123,19 @@ void contact_return(E& e, std::size_t i) {
   if constexpr (E::dimension == 2) ps.tau_zz[i] = zz + p;
 }
 
+/// Failed particle i, its plane set: open (a ghost, with its face partners) when its trial
+/// stress opens it, else the return map.
+template <class E>
+void contact_settle(E& e, std::size_t i) {
+  if (contact_opens(e, i)) {
+    E::tracker_type::clear_failed(e.ps, i);
+    e.pol.contact.set_open(i, true);
+    contact_find_partners(e, i);
+  } else {
+    contact_return(e, i);
+  }
+}
+
 /// The particles that failed in the last check get their plane and the return map.
 template <class E>
 void contact_failed(E& e) {
@@ -131,13 +144,7 @@ void contact_failed(E& e) {
     typename E::scalar_type zz = 0;
     if constexpr (E::dimension == 2) zz = e.ps.tau_zz[i] - e.ps.p[i];
     e.pol.contact.on_failure(i, e.ps.stress(i), zz, e.tracker.mode(i));
-    if (contact_opens(e, i)) {
-      E::tracker_type::clear_failed(e.ps, i);
-      e.pol.contact.set_open(i, true);
-      contact_find_partners(e, i);
-    } else {
-      contact_return(e, i);
-    }
+    contact_settle(e, i);
   }
 }
 

@@ -18,6 +18,7 @@
 #include "iksph/core/engine.hpp"
 #include "iksph/core/network_volume.hpp"
 #include "iksph/core/passes.hpp"
+#include "iksph/core/tip_pass.hpp"
 
 namespace iksph {
 
@@ -239,6 +240,8 @@ class stepper {
           water_pressure(),
           [&e](index_type j) { return e.pol.fluid_loading.pressure_at(j, e.ps.x[j]); });
       if (!e.tracker.fresh().empty()) detail::contact_failed(e);
+      if constexpr (detail::has_tip_toughness<typename engine_type::contact_type>)
+        changed |= detail::tip_pass(e, flood_radius(), water_pressure());
     }
     if constexpr (fracture_type::enabled) {
       if (e.tracker.check_failures(e.ps, e.nl, e.pol.fracture, e.pol.discrimination, flood_radius(),

@@ -113,6 +113,19 @@ class fracture_tracker {
     return commit(ps, nl, disc, flood_radius, step, time, pressure);
   }
 
+  /// Fails the intact real particles that `mark(modes)` marks (modes[i]: a failure_mode, sized
+  /// n_real, all none on entry): a rule that judges a neighbourhood rather than a particle (the
+  /// crack-tip rule, core/tip_pass.hpp). Logging and flooding as check_failures.
+  template <class Disc, class Mark>
+  bool check_marked(particles_type& ps, const neighbour_list& nl, Disc& disc, Scalar flood_radius,
+                    std::size_t step, Scalar time, Scalar pressure, Mark&& mark) {
+    mode_.assign(ps.n_real, static_cast<std::uint8_t>(failure_mode::none));
+    mark(mode_);
+    for (std::size_t i = 0; i < ps.n_real; ++i)
+      if (!intact(ps, i)) mode_[i] = static_cast<std::uint8_t>(failure_mode::none);
+    return commit(ps, nl, disc, flood_radius, step, time, pressure);
+  }
+
  private:
   /// Marks the particles with a mode in mode_ as damaged, logs them, floods.
   template <class Disc>
