@@ -46,6 +46,17 @@ concept has_tip_toughness = requires(const C& c) {
   { c.plane_modulus() } -> std::convertible_to<double>;
 };
 
+/// The rule's reach (1.5 spacings) and cone (50 deg): cos and tan of the half-angle.
+inline constexpr double tip_reach = 1.5, tip_cone_cos = 0.6427876096865393,
+                        tip_cone_tan = 1.19175359259421;
+
+/// The squared reach of the rule in m^2, with a margin for round-off of the lattice.
+template <class E>
+[[nodiscard]] typename E::scalar_type tip_reach2(const E& e) {
+  using S = typename E::scalar_type;
+  return S(tip_reach * tip_reach) * e.spacing * e.spacing * (1 + S(1e-6));
+}
+
 /// Whether particle j is a crack particle whose opening the tip rule reads: failed, open, not a
 /// cavity, with both face partners.
 template <class E>
@@ -82,8 +93,7 @@ template <class E>
   using S = typename E::scalar_type;
   using V = typename E::vector_type;
   const auto& ps = e.ps;
-  const S reach2 = S(2.25) * e.spacing * e.spacing * (1 + S(1e-6));
-  const S cos50 = S(0.6427876096865393);
+  const S reach2 = tip_reach2(e), cos50 = S(tip_cone_cos);
   S num = 0, den = 0;
   std::size_t prev = j;
   for (int q = 1; q <= 3; ++q) {
@@ -119,8 +129,7 @@ template <class E>
   using S = typename E::scalar_type;
   using V = typename E::vector_type;
   const S k_ic = S(e.pol.contact.tip_toughness());
-  const S reach2 = S(2.25) * e.spacing * e.spacing * (1 + S(1e-6));
-  const S cos50 = S(0.6427876096865393), tan50 = S(1.19175359259421);
+  const S reach2 = tip_reach2(e), cos50 = S(tip_cone_cos), tan50 = S(tip_cone_tan);
   const auto& ps = e.ps;
   std::vector<std::pair<index_type, V>> marks;
   for (std::size_t j = 0; j < ps.n_real; ++j) {
