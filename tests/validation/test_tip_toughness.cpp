@@ -139,8 +139,13 @@ TEST_CASE("the notch breaks at a toughness that converges as dx halves",
       "notch breakdown K / K_Ic at a0/dx 5, 10, 20: %.4f %.4f %.4f; differences %.4f "
       "%.4f\n",
       kb[0], kb[1], kb[2], kb[0] - kb[1], kb[1] - kb[2]);
+  // Falling differences alone would not tell the rule from the criterion (2.82 / 1.83 / 1.25
+  // falls too, towards 0, by about sqrt(2) per halving): the rule's values also settle (the
+  // last ratio 1.05 against the criterion's 1.47) near K_Ic (within the short-crack bias: a0/dx
+  // 20 puts the fit at r / a0 = 0.06-0.18).
   CHECK(std::abs(kb[1] - kb[2]) < std::abs(kb[0] - kb[1]));
-  CHECK(std::abs(kb[2] - 1) < std::abs(kb[0] - 1));
+  CHECK(kb[1] / kb[2] < 1.1);
+  CHECK(std::abs(kb[2] - 1) < 0.15);
 }
 
 // The bounds (l and p_net within 10%, exponent 2/3 +- 0.05) with the rock's K_Ic, at
