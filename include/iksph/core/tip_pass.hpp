@@ -14,9 +14,9 @@
 // direction, in j's crack plane; reference positions x0). Its tip's K is read from the openings
 // of the three crack particles behind it (tip_stress_intensity). When K >= K_Ic, of the intact
 // real neighbours ahead of j (within 1.5 dx, on the forward side, within 50 deg of j's crack
-// plane) the one with the largest principal stress fails in tension: one particle per crack
-// end and step, and the crack turns towards the most tensile neighbour. Its crack plane is the
-// parent's continued to it (not the plane of its principal stress, which ahead of a tip under
+// plane) the one with the largest in-plane principal stress fails in tension: one particle per
+// crack end and step, and the crack turns towards the most tensile neighbour. Its crack plane is
+// the parent's continued to it (not the plane of its principal stress, which ahead of a tip under
 // a far field with sigma_xx > sigma_yy lies across the crack: its face partners would then be
 // the crack's own particles and the tip would stall, as a first version did on A1). A well wall has
 // no crack particles, so it is judged by the fracture criterion only; the criterion still judges
@@ -31,7 +31,8 @@
 #include <utility>
 #include <vector>
 
-#include "iksph/base/principal.hpp"
+#include <Eigen/Eigenvalues>
+
 #include "iksph/base/state.hpp"
 #include "iksph/base/types.hpp"
 #include "iksph/core/contact_pass.hpp"
@@ -55,6 +56,19 @@ template <class E>
 [[nodiscard]] typename E::scalar_type tip_reach2(const E& e) {
   using S = typename E::scalar_type;
   return S(tip_reach * tip_reach) * e.spacing * e.spacing * (1 + S(1e-6));
+}
+
+/// The largest principal stress in the crack's plane of motion (2D: in-plane, closed form;
+/// sigma_zz of plane strain does not open a crack in the plane), Pa.
+template <class T>
+[[nodiscard]] typename T::Scalar tip_max_stress(const T& s) {
+  using S = typename T::Scalar;
+  if constexpr (T::RowsAtCompileTime == 2) {
+    const S m = (s(0, 0) + s(1, 1)) / 2, d = (s(0, 0) - s(1, 1)) / 2;
+    return m + std::sqrt(d * d + s(0, 1) * s(0, 1));
+  } else {
+    return Eigen::SelfAdjointEigenSolver<T>(s, Eigen::EigenvaluesOnly).eigenvalues()(2);
+  }
 }
 
 /// Whether particle j is a crack particle whose opening the tip rule reads: failed, open, not a
@@ -172,9 +186,7 @@ template <class E>
       if (r2 > reach2 || !(d.dot(f) > 0)) continue;
       const S dn = n.dot(d), dp = (d - dn * n).norm();
       if (!(dp > 0) || std::abs(dn) > tan50 * dp) continue;
-      S zz = 0;
-      if constexpr (E::dimension == 2) zz = ps.tau_zz[i] - ps.p[i];
-      const S s1 = principal_stresses<S, E::dimension>(ps.stress(i), zz)[0];
+      const S s1 = tip_max_stress(ps.stress(i));
       const S align = d.dot(f) / std::sqrt(r2);
       if (best < 0 || s1 > best_s1 || (s1 == best_s1 && align > best_align))
         best = static_cast<std::int64_t>(i), best_s1 = s1, best_align = align;
