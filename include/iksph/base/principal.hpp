@@ -11,6 +11,19 @@
 
 namespace iksph {
 
+/// Largest eigenvalue of a symmetric tensor (closed form in 2D): the largest principal stress
+/// in the plane of the model (in 2D without plane strain's sigma_zz).
+template <class Scalar, int Dim>
+[[nodiscard]] Scalar max_eigenvalue(const tensor_t<Scalar, Dim>& a) {
+  if constexpr (Dim == 2) {
+    const Scalar m = (a(0, 0) + a(1, 1)) / 2, d = (a(0, 0) - a(1, 1)) / 2;
+    return m + std::sqrt(d * d + a(0, 1) * a(0, 1));
+  } else {
+    return Eigen::SelfAdjointEigenSolver<tensor_t<Scalar, Dim>>(a, Eigen::EigenvaluesOnly)
+        .eigenvalues()(Dim - 1);
+  }
+}
+
 /// Sorted principal stresses {s1, s2, s3}, s1 >= s2 >= s3 (Pa, tension
 /// positive) of the in-plane stress `sigma` and, in 2D plane strain, the
 /// out-of-plane stress `sigma_zz` (ignored in 3D).

@@ -12,6 +12,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "iksph/base/principal.hpp"
 #include "iksph/base/state.hpp"
 #include "iksph/base/types.hpp"
 #include "iksph/contact/concept.hpp"
@@ -218,7 +219,7 @@ struct coulomb_contact {
       if (zz + p > 0) zz = -p, changed = true;
     }
     // 1. No tension. Largest eigenvalue first: only a tensile state is decomposed.
-    if (max_eigenvalue(se) > 0) {
+    if (max_eigenvalue<Scalar, Dim>(se) > 0) {
       Eigen::SelfAdjointEigenSolver<tensor_type> es(se);
       const auto lam = es.eigenvalues().cwiseMin(Scalar(0));
       se = es.eigenvectors() * lam.asDiagonal() * es.eigenvectors().transpose();
@@ -308,17 +309,6 @@ struct coulomb_contact {
       throw std::invalid_argument(std::string("coulomb_contact::") + fn + ": '" + field +
                                   "' must be finite and >= 0 (got " + std::to_string(x) + ")");
   }
-  /// Largest eigenvalue of a symmetric tensor (closed form in 2D).
-  static Scalar max_eigenvalue(const tensor_type& a) {
-    if constexpr (Dim == 2) {
-      const Scalar m = (a(0, 0) + a(1, 1)) / 2, d = (a(0, 0) - a(1, 1)) / 2;
-      return m + std::sqrt(d * d + a(0, 1) * a(0, 1));
-    } else {
-      return Eigen::SelfAdjointEigenSolver<tensor_type>(a, Eigen::EigenvaluesOnly)
-          .eigenvalues()(Dim - 1);
-    }
-  }
-
   Scalar phi_r_;
   Scalar k_ic_ = 0, e_prime_ = 0;
   std::vector<std::uint8_t> kind_, open_;

@@ -31,8 +31,7 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
-
+#include "iksph/base/principal.hpp"
 #include "iksph/base/state.hpp"
 #include "iksph/base/types.hpp"
 #include "iksph/core/contact_pass.hpp"
@@ -58,29 +57,6 @@ template <class E>
   return S(tip_reach * tip_reach) * e.spacing * e.spacing * (1 + S(1e-6));
 }
 
-/// The largest principal stress in the crack's plane of motion (2D: in-plane, closed form;
-/// sigma_zz of plane strain does not open a crack in the plane), Pa.
-template <class T>
-[[nodiscard]] typename T::Scalar tip_max_stress(const T& s) {
-  using S = typename T::Scalar;
-  if constexpr (T::RowsAtCompileTime == 2) {
-    const S m = (s(0, 0) + s(1, 1)) / 2, d = (s(0, 0) - s(1, 1)) / 2;
-    return m + std::sqrt(d * d + s(0, 1) * s(0, 1));
-  } else {
-    return Eigen::SelfAdjointEigenSolver<T>(s, Eigen::EigenvaluesOnly).eigenvalues()(2);
-  }
-}
-
-/// Whether particle j is a crack particle whose opening the tip rule reads: failed, open, not a
-/// cavity, with both face partners.
-template <class E>
-[[nodiscard]] bool tip_crack_particle(const E& e, std::size_t j) {
-  if (j >= e.ps.n_real || e.intact(j) || !e.pol.contact.is_open(j)) return false;
-  if constexpr (has_cavities<typename E::contact_type>)
-    if (e.pol.contact.is_cavity(j)) return false;
-  return e.partner_plus[j] >= 0 && e.partner_minus[j] >= 0;
-}
-
 /// Whether particle m counts as crack behind a tip: failed and not a cavity (open or closed).
 template <class E>
 [[nodiscard]] bool tip_failed(const E& e, std::size_t m) {
@@ -88,6 +64,14 @@ template <class E>
   if constexpr (has_cavities<typename E::contact_type>)
     if (e.pol.contact.is_cavity(m)) return false;
   return true;
+}
+
+/// Whether particle j is a crack particle whose opening the tip rule reads: failed, open, not a
+/// cavity, with both face partners.
+template <class E>
+[[nodiscard]] bool tip_crack_particle(const E& e, std::size_t j) {
+  return tip_failed(e, j) && e.pol.contact.is_open(j) && e.partner_plus[j] >= 0 &&
+         e.partner_minus[j] >= 0;
 }
 
 /// The stress intensity at the tip ahead of crack end j, whose crack runs from j along -f (f:
@@ -186,7 +170,7 @@ template <class E>
       if (r2 > reach2 || !(d.dot(f) > 0)) continue;
       const S dn = n.dot(d), dp = (d - dn * n).norm();
       if (!(dp > 0) || std::abs(dn) > tan50 * dp) continue;
-      const S s1 = tip_max_stress(ps.stress(i));
+      const S s1 = max_eigenvalue<S, E::dimension>(ps.stress(i));  // in-plane: not sigma_zz
       const S align = d.dot(f) / std::sqrt(r2);
       if (best < 0 || s1 > best_s1 || (s1 == best_s1 && align > best_align))
         best = static_cast<std::int64_t>(i), best_s1 = s1, best_align = align;
