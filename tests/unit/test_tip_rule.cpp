@@ -1,7 +1,8 @@
 // The crack-tip rule (core/tip_pass.hpp) on a lattice whose crack faces are displaced by LEFM's
 // near-tip opening, w(r) = (8 K / E') sqrt(r / (2 pi)): the rule reads K back exactly, breaks
-// one particle ahead of each end when K >= K_Ic and none below, picks the most tensile of the
-// particles ahead, and never fires at a crack's middle or at a cavity (a well's water).
+// one particle ahead of each end when K >= K_Ic and none below, picks the particle ahead whose
+// continued crack plane carries the largest normal stress, and never fires at a crack's middle or
+// at a cavity (a well's water).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -118,12 +119,13 @@ TEST_CASE("the tip rule reads K from LEFM's opening and breaks one particle ahea
   CHECK((n[1] - V(0, 1)).norm() < 1e-12);
 }
 
-TEST_CASE("the tip rule turns the crack towards the most tensile particle ahead", "[tip]") {
+TEST_CASE("the tip rule turns the crack where the stress opening its continued plane is largest",
+          "[tip]") {
   lattice l(1.2e6);
   // The upper diagonal particle ahead of the right end carries the largest tension.
-  l.e.ps.tau[l.at(5, 0)] << 1e6, 0, 0, -1e6;
-  l.e.ps.tau[l.at(5, 1)] << 3e6, 0, 0, -3e6;
-  l.e.ps.tau[l.at(5, -1)] << 2e6, 0, 0, -2e6;
+  l.e.ps.tau[l.at(5, 0)] << 1e6, 0, 0, 1e6;
+  l.e.ps.tau[l.at(5, 1)] << 3e6, 0, 0, 3e6;
+  l.e.ps.tau[l.at(5, -1)] << 2e6, 0, 0, 2e6;
   std::vector<V> n;
   const auto b = l.broken(1e6, &n);
   REQUIRE(b.size() == 2);
@@ -132,11 +134,28 @@ TEST_CASE("the tip rule turns the crack towards the most tensile particle ahead"
   // The new crack runs from the end at (4, 0) to (5, 1): its plane's normal is across that.
   CHECK((n[1] - V(-1, 1).normalized()).norm() < 1e-12);
   // Particles across the crack's faces or two spacings ahead are never candidates.
-  l.e.ps.tau[l.at(4, 1)] << 9e6, 0, 0, -9e6;
-  l.e.ps.tau[l.at(6, 0)] << 9e6, 0, 0, -9e6;
+  l.e.ps.tau[l.at(4, 1)] << 9e6, 0, 0, 9e6;
+  l.e.ps.tau[l.at(6, 0)] << 9e6, 0, 0, 9e6;
   const auto c = l.broken(1e6);
   REQUIRE(c.size() == 2);
   CHECK(c[1] == l.at(5, 1));
+}
+
+TEST_CASE("the tip rule judges a particle ahead by the normal stress on its continued plane",
+          "[tip]") {
+  lattice l(1.2e6);
+  // Straight ahead: sigma_yy = 2 MPa opens the continued plane (normal +y). The diagonal carries
+  // the larger principal stress, 4 MPa along x, but none of it acts across its plane (normal
+  // (-1, 1) / sqrt 2: sigma_nn = (sxx + syy) / 2 - sxy = 0). A choice by the largest principal
+  // stress would turn the crack there; the rule keeps it straight.
+  l.e.ps.tau[l.at(5, 0)] << 0, 0, 0, 2e6;
+  l.e.ps.tau[l.at(5, 1)] << 4e6, 0, 0, -4e6;
+  l.e.ps.tau[l.at(5, -1)] << 4e6, 0, 0, -4e6;
+  std::vector<V> n;
+  const auto b = l.broken(1e6, &n);
+  REQUIRE(b.size() == 2);
+  CHECK(b[1] == l.at(5, 0));
+  CHECK((n[1] - V(0, 1)).norm() < 1e-12);
 }
 
 TEST_CASE("the tip rule ignores a cavity, however open", "[tip]") {

@@ -14,9 +14,10 @@
 // direction, in j's crack plane; reference positions x0). Its tip's K is read from the openings
 // of the three crack particles behind it (tip_stress_intensity). When K >= K_Ic, of the intact
 // real neighbours ahead of j (within 1.5 dx, on the forward side, within 50 deg of j's crack
-// plane) the one with the largest in-plane principal stress fails in tension: one particle per
-// crack end and step, and the crack turns towards the most tensile neighbour. Its crack plane is
-// the parent's continued to it (not the plane of its principal stress, which ahead of a tip under
+// plane) the one with the largest normal stress on the plane it would get fails in tension (the
+// maximum tangential stress rule): one particle per crack end and step, and the crack turns
+// towards it. Its crack plane is the parent's continued to it (not the plane of its principal
+// stress, which ahead of a tip under
 // a far field with sigma_xx > sigma_yy lies across the crack: its face partners would then be
 // the crack's own particles and the tip would stall, as a first version did on A1). A well wall has
 // no crack particles, so it is judged by the fracture criterion only; the criterion still judges
@@ -31,7 +32,6 @@
 #include <utility>
 #include <vector>
 
-#include "iksph/base/principal.hpp"
 #include "iksph/base/state.hpp"
 #include "iksph/base/types.hpp"
 #include "iksph/core/contact_pass.hpp"
@@ -118,6 +118,14 @@ template <class E>
          8;
 }
 
+/// The plane of a crack continued from its end along the unit direction d: the parent's unit
+/// normal n with its component along d removed (n itself when d lies along n).
+template <class V>
+[[nodiscard]] V continued_plane(const V& n, const V& d) {
+  const V m = n - n.dot(d) * d;
+  return m.norm() > 1e-6 ? V(m.normalized()) : n;
+}
+
 /// The intact particles that the tip rule breaks this step (file comment), each with the plane
 /// of its crack: the parent crack's, continued from its end j to it (j's normal with its
 /// component along x0_i - x0_j removed). Sorted by particle, one entry per particle (the first
@@ -159,10 +167,12 @@ template <class E>
     const S k = tip_stress_intensity(e, j, f);
     if (!(k >= k_ic)) continue;
     // Of the intact neighbours ahead (within 1.5 dx, within 50 deg of j's crack plane, on the
-    // forward side), the most tensile fails.
-    // Ties (equal stress) go to the one most nearly straight ahead.
+    // forward side), the one with the largest normal stress on the plane it would get fails
+    // (the maximum tangential stress rule, Erdogan and Sih: the crack grows where the stress
+    // opening its continued plane is largest). Ties go to the one most nearly straight ahead.
     std::int64_t best = -1;
-    S best_s1 = 0, best_align = 0;
+    S best_s = 0, best_align = 0;
+    V best_m = n;
     for (const index_type i : e.nl(static_cast<index_type>(j))) {
       if (i >= ps.n_real || !e.intact(i)) continue;
       const V d = ps.x0[i] - ps.x0[j];
@@ -170,16 +180,14 @@ template <class E>
       if (r2 > reach2 || !(d.dot(f) > 0)) continue;
       const S dn = n.dot(d), dp = (d - dn * n).norm();
       if (!(dp > 0) || std::abs(dn) > tan50 * dp) continue;
-      const S s1 = max_eigenvalue<S, E::dimension>(ps.stress(i));  // in-plane: not sigma_zz
+      const V m = continued_plane(n, V(d / std::sqrt(r2)));
+      const S sn = m.dot(ps.stress(i) * m);
       const S align = d.dot(f) / std::sqrt(r2);
-      if (best < 0 || s1 > best_s1 || (s1 == best_s1 && align > best_align))
-        best = static_cast<std::int64_t>(i), best_s1 = s1, best_align = align;
+      if (best < 0 || sn > best_s || (sn == best_s && align > best_align))
+        best = static_cast<std::int64_t>(i), best_s = sn, best_align = align, best_m = m;
     }
     if (best < 0) continue;
-    const V d = (ps.x0[std::size_t(best)] - ps.x0[j]).normalized();
-    V m = n - n.dot(d) * d;
-    m = m.norm() > S(1e-6) ? V(m.normalized()) : n;
-    marks.emplace_back(static_cast<index_type>(best), m);
+    marks.emplace_back(static_cast<index_type>(best), best_m);
   }
   std::stable_sort(marks.begin(), marks.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
