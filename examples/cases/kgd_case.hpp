@@ -69,6 +69,10 @@ struct kgd_parameters {
   /// `growth_periods` periods.
   double growth_periods = 20;
   double max_growth_periods = 60;  ///< the run stops this many periods after breakdown
+  /// Q, m^2/s. When > 0 the pump runs at this one rate from the start (the viscosity-dominated
+  /// KGD, tests/validation/test_kgd_viscous.cpp) instead of the two rates above, and the run
+  /// stops at l >= final_ratio a0 or max_growth_periods periods after the start.
+  double injection_rate = 0;
   std::size_t sample_every = 100;  ///< steps between history samples
 
   void validate() const {
@@ -95,6 +99,8 @@ struct kgd_parameters {
     if (!(growth_periods > 0) || !(max_growth_periods >= growth_periods))
       bad("growth_periods", "> 0 and <= max_growth_periods");
     if (sample_every < 1) bad("sample_every", ">= 1");
+    if (!(injection_rate >= 0) || !std::isfinite(injection_rate))
+      bad("injection_rate", "finite and >= 0 m^2/s (0: the breakdown and growth rates)");
   }
 };
 
@@ -228,7 +234,10 @@ kgd_result run_kgd(
   } else {
     fl.initial_volume = prm.notch_volume_fraction * notch_compliance * 1e6;
   }
-  res.breakdown_rate = notch_compliance * prm.breakdown_rate / res.period;
+  const bool constant_rate = prm.injection_rate > 0;
+  res.breakdown_rate =
+      constant_rate ? prm.injection_rate : notch_compliance * prm.breakdown_rate / res.period;
+  if (constant_rate) res.growth_rate = prm.injection_rate;
   fl.injection_rate = res.breakdown_rate;
   configure(pol);
   fl.validate();
@@ -259,7 +268,8 @@ kgd_result run_kgd(
   };
   double l = a0, c = 0;
   std::size_t seen = 0, failed = 0;
-  double end_time = std::numeric_limits<double>::max();
+  double end_time =
+      constant_rate ? prm.max_growth_periods * res.period : std::numeric_limits<double>::max();
   // No breakdown within 400 periods (400 breakdown_rate of net pressure on the notch): stop.
   const double breakdown_limit = 400 * res.period;
   kgd_sample last{};  // the state after the previous step
@@ -326,6 +336,9 @@ kgd_result run_kgd(
         res.toughness = (res.breakdown_pressure - prm.sigma_h) * std::sqrt(pi * a0);
         auto& live = s.policy().fluid_loading;
         res.breakdown_opening = live.network().opening;
+      }
+      if (first && !constant_rate) {
+        auto& live = s.policy().fluid_loading;
         // The closed form's volume at l_final, with the fluid's compression at the breakdown
         // state (M / V = exp(p / K)), pumped over growth_periods.
         const double v_final = 2 * std::sqrt(pi) * std::pow(l_final, 1.5) * res.toughness / ep;
