@@ -58,28 +58,21 @@ int main(int argc, char** argv) try {
   iksph::examples::arguments args("kgd_viscous", usage, argc, argv);
   while (args.next()) {
     if (args.is_help()) return args.help();
-    const auto read = [&](double& x, double a, double b, const char* name, const char* range) {
-      const auto v = args.value();
-      return parse_number(v, x) && x > a && x <= b
-                 ? 0
-                 : args.bad(std::string(name) + " '" + std::string(v) + "' is not a number " +
-                            range);
-    };
     int bad = 0;
     if (args.is("--cells")) {
       const auto v = args.value();
       if (!parse_number(v, p.cells_per_notch) || p.cells_per_notch < 2 || p.cells_per_notch > 20)
         return args.bad("--cells '" + std::string(v) + "' is not an integer in [2, 20]");
     } else if (args.is("--viscosity")) {
-      bad = read(p.viscosity, 0, 1, "--viscosity", "in (0, 1] Pa s");
+      bad = args.number(p.viscosity, 0, 1, "--viscosity", "in (0, 1] Pa s");
     } else if (args.is("--rate")) {
-      bad = read(p.injection_rate, 0, 1, "--rate", "in (0, 1] m^2/s");
+      bad = args.number(p.injection_rate, 0, 1, "--rate", "in (0, 1] m^2/s");
     } else if (args.is("--toughness")) {
-      bad = read(k_ic, 0, 1e8, "--toughness", "in (0, 1e8] Pa m^0.5");
+      bad = args.number(k_ic, 0, 1e8, "--toughness", "in (0, 1e8] Pa m^0.5");
     } else if (args.is("--sigma-h")) {
-      bad = read(p.sigma_h, -1e-9, 1e8, "--sigma-h", "in [0, 1e8] Pa");
+      bad = args.number(p.sigma_h, -1e-9, 1e8, "--sigma-h", "in [0, 1e8] Pa");
     } else if (args.is("--periods")) {
-      bad = read(p.max_growth_periods, 0, 1000, "--periods", "in (0, 1000]");
+      bad = args.number(p.max_growth_periods, 0, 1000, "--periods", "in (0, 1000]");
       p.growth_periods = p.max_growth_periods;
     } else if (args.is("--lag-floor")) {
       lag_floor = true;

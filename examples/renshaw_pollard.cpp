@@ -74,38 +74,30 @@ int main(int argc, char** argv) try {
   iksph::examples::arguments args("renshaw_pollard", usage, argc, argv);
   while (args.next()) {
     if (args.is_help()) return args.help();
-    // Reads the option's value into x, which must lie in (a, b] (`range` says so in words).
-    const auto read = [&](double& x, double a, double b, const char* name, const char* range) {
-      const auto v = args.value();
-      return parse_number(v, x) && x > a && x <= b
-                 ? 0
-                 : args.bad(std::string(name) + " '" + std::string(v) + "' is not a number " +
-                            range);
-    };
     int bad = 0;
     if (args.is("--sigma-H")) {
-      bad = read(sigma_H, 0, 100, "--sigma-H", "in (0, 100] MPa");
+      bad = args.number(sigma_H, 0, 100, "--sigma-H", "in (0, 100] MPa");
     } else if (args.is("--mu")) {
-      bad = read(mu, 0, 5, "--mu", "in (0, 5]");
+      bad = args.number(mu, 0, 5, "--mu", "in (0, 5]");
     } else if (args.is("--p-max")) {
-      bad = read(p_max, 2, 100, "--p-max", "in (2, 100] MPa");
+      bad = args.number(p_max, 2, 100, "--p-max", "in (2, 100] MPa");
     } else if (args.is("--cells")) {
       const auto v = args.value();
       if (!parse_number(v, cells) || cells < 40 || cells > 400)
         return args.bad("--cells '" + std::string(v) + "' is not an integer in [40, 400]");
     } else if (args.is("--angle")) {
-      bad = read(angle, 29.999, 90, "--angle", "in [30, 90] deg");
+      bad = args.number(angle, 29.999, 90, "--angle", "in [30, 90] deg");
     } else if (args.is("--gap")) {
-      bad = read(gap, 0.999, 40, "--gap", "in [1, 40] dx");
+      bad = args.number(gap, 0.999, 40, "--gap", "in [1, 40] dx");
     } else if (args.is("--size")) {
-      bad = read(size, 0, 10, "--size", "in (0, 10] m");
+      bad = args.number(size, 0, 10, "--size", "in (0, 10] m");
     } else if (args.is("--one-row")) {
       one_row = true;
     } else if (args.is("--thin")) {
       thin = true;
     } else if (args.is("--bisect")) {
-      bad = read(lo, 0, 100, "--bisect LO", "in (0, 100] MPa");
-      if (!bad) bad = read(hi, lo, 100, "--bisect HI", "above LO, up to 100 MPa");
+      bad = args.number(lo, 0, 100, "--bisect LO", "in (0, 100] MPa");
+      if (!bad) bad = args.number(hi, lo, 100, "--bisect HI", "above LO, up to 100 MPa");
       const auto v = args.value();
       if (!bad && (!parse_number(v, steps) || steps < 1 || steps > 10))
         return args.bad("--bisect STEPS '" + std::string(v) + "' is not an integer in [1, 10]");

@@ -67,6 +67,15 @@ class arguments {
     std::fprintf(stderr, "%s: %s\n%s", program_, what.c_str(), usage_);
     return 2;
   }
+  /// Reads the next argument (the current option's value) into x, which must be a number in
+  /// (lo, hi]: 0, else bad("<name> '<value>' is not a number <range>") (2); `range` says the
+  /// interval in words, e.g. "in (0, 5]".
+  int number(double& x, double lo, double hi, const std::string& name, const std::string& range) {
+    const auto v = value();
+    return parse_number(v, x) && x > lo && x <= hi
+               ? 0
+               : bad(name + " '" + std::string(v) + "' is not a number " + range);
+  }
   /// bad("unknown argument '<current>' (allowed: <allowed>)").
   int unknown(const std::string& allowed) const {
     return bad("unknown argument '" + std::string(current()) + "' (allowed: " + allowed + ")");
