@@ -70,7 +70,7 @@ struct kgd_parameters {
   double growth_periods = 20;
   double max_growth_periods = 60;  ///< the run stops this many periods after breakdown
   /// Q, m^2/s. When > 0 the pump runs at this one rate from the start (the viscosity-dominated
-  /// KGD, tests/validation/test_kgd_viscous.cpp) instead of the two rates above, and the run
+  /// KGD, examples/kgd_viscous.cpp) instead of the two rates above, and the run
   /// stops at l >= final_ratio a0 or max_growth_periods periods after the start.
   double injection_rate = 0;
   std::size_t sample_every = 100;  ///< steps between history samples

@@ -17,11 +17,10 @@
 // plane) the one with the largest normal stress on the plane it would get fails in tension (the
 // maximum tangential stress rule): one particle per crack end and step, and the crack turns
 // towards it. Its crack plane is the parent's continued to it (not the plane of its principal
-// stress, which ahead of a tip under
-// a far field with sigma_xx > sigma_yy lies across the crack: its face partners would then be
-// the crack's own particles and the tip would stall, as a first version did on A1). A well wall has
-// no crack particles, so it is judged by the fracture criterion only; the criterion still judges
-// every particle, tips included.
+// stress, which ahead of a tip under a far field with sigma_xx > sigma_yy lies across the crack:
+// its face partners would then be the crack's own particles and the tip would stall, as a first
+// version did on A1). A well wall has no crack particles, so it is judged by the fracture
+// criterion only; the criterion still judges every particle, tips included.
 #pragma once
 
 #include <algorithm>
