@@ -336,18 +336,17 @@ kgd_result run_kgd(
         res.toughness = (res.breakdown_pressure - prm.sigma_h) * std::sqrt(pi * a0);
         auto& live = s.policy().fluid_loading;
         res.breakdown_opening = live.network().opening;
-      }
-      if (first && !constant_rate) {
-        auto& live = s.policy().fluid_loading;
-        // The closed form's volume at l_final, with the fluid's compression at the breakdown
-        // state (M / V = exp(p / K)), pumped over growth_periods.
-        const double v_final = 2 * std::sqrt(pi) * std::pow(l_final, 1.5) * res.toughness / ep;
-        const double k = bulk_modulus_of(live);
-        const double squeeze = k > 0 ? std::exp(res.breakdown_pressure / k) : 1;
-        res.growth_rate = std::max(0.0, (v_final - res.breakdown_opening) * squeeze) /
-                          (prm.growth_periods * res.period);
-        live.injection_rate = res.growth_rate;
-        end_time = s.time() + prm.max_growth_periods * res.period;
+        if (!constant_rate) {
+          // The closed form's volume at l_final, with the fluid's compression at the breakdown
+          // state (M / V = exp(p / K)), pumped over growth_periods.
+          const double v_final = 2 * std::sqrt(pi) * std::pow(l_final, 1.5) * res.toughness / ep;
+          const double k = bulk_modulus_of(live);
+          const double squeeze = k > 0 ? std::exp(res.breakdown_pressure / k) : 1;
+          res.growth_rate = std::max(0.0, (v_final - res.breakdown_opening) * squeeze) /
+                            (prm.growth_periods * res.period);
+          live.injection_rate = res.growth_rate;
+          end_time = s.time() + prm.max_growth_periods * res.period;
+        }
       }
     }
     const bool done =

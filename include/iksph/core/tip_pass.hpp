@@ -179,9 +179,10 @@ template <class E>
       if (r2 > reach2 || !(d.dot(f) > 0)) continue;
       const S dn = n.dot(d), dp = (d - dn * n).norm();
       if (!(dp > 0) || std::abs(dn) > tan50 * dp) continue;
-      const V m = continued_plane(n, V(d / std::sqrt(r2)));
+      const S r = std::sqrt(r2);
+      const V m = continued_plane(n, V(d / r));
       const S sn = m.dot(ps.stress(i) * m);
-      const S align = d.dot(f) / std::sqrt(r2);
+      const S align = d.dot(f) / r;
       if (best < 0 || sn > best_s || (sn == best_s && align > best_align))
         best = static_cast<std::int64_t>(i), best_s = sn, best_align = align, best_m = m;
     }
