@@ -138,6 +138,10 @@ struct rankine {
 // An entry without `contact` has none (contact_type no_contact: failed particles are frozen
 // ghosts, the paper). With contact no neighbour is a ghost and a shielding rule would cut the
 // pairs the contact loads (check_config refuses it): only "paper" has a contact entry for now.
+/// [method] water_force of the moving-ghost entries.
+inline iksph::water_force water_force_of(const scene_spec& s) {
+  return s.balanced_water_force ? iksph::water_force::balanced : iksph::water_force::legacy;
+}
 struct paper {
   static constexpr std::string_view name = "paper";
   using type = iksph::paper_pair_rule<>;
@@ -154,7 +158,7 @@ struct moving {
   static constexpr std::string_view name = "moving";
   using type = iksph::extrapolated_pair_rule<double, true>;
   using contact_type = iksph::no_contact<2>;
-  static type make(const scene_spec& s) { return type(s.shield_radius); }
+  static type make(const scene_spec& s) { return type(s.shield_radius, water_force_of(s)); }
 };
 /// pair_rule = "moving" with contact = "coulomb" (presets::hydrofrac's pair): closed failed
 /// particles move and carry Coulomb contact, open ones are the moving-ghost rule's ghosts
@@ -164,7 +168,7 @@ struct moving_coulomb {
   static constexpr contact_choice contact = contact_choice::coulomb;
   using type = iksph::extrapolated_pair_rule<double, true>;
   using contact_type = iksph::coulomb_contact<2>;
-  static type make(const scene_spec& s) { return type(s.shield_radius); }
+  static type make(const scene_spec& s) { return type(s.shield_radius, water_force_of(s)); }
   static contact_type make_contact(const scene_spec& s) {
     contact_type c(s.residual_friction_angle_deg);
     if (s.tip_toughness > 0)

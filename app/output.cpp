@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include <toml++/toml.h>
 #include <unistd.h>
@@ -356,6 +357,9 @@ void run_writer::write_summary(const run_summary& r) const {
                                              s.residual_friction_angle_deg);
     root["configuration"].as_table()->insert("tip_toughness_Pa_m05", s.tip_toughness);
   }
+  if (std::string_view(to_string(s.pair_rule)) == "moving")
+    root["configuration"].as_table()->insert("water_force",
+                                             s.balanced_water_force ? "balanced" : "legacy");
   if (r.fluid.volume_control) {  // loading.control = "volume" (loading/volume_control.hpp)
     const auto& f = r.fluid;
     root.insert("fluid", toml::table{{"control", "volume"},

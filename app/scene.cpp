@@ -521,6 +521,13 @@ scene_spec read_scene(const std::filesystem::path& file) {
            "crack tips read their stress intensity from the contact model's face partners, but "
            "method.contact = \"none\"",
            "0 (off), or a number in (0, 1e9] Pa m^0.5 with method.contact = \"coulomb\"");
+    s.balanced_water_force =
+        r.choice("water_force", {"legacy", "balanced"}, "legacy") == "balanced";
+    if (s.balanced_water_force && rule != "moving")
+      fail(file, line_of(*t->get("water_force")), "method.water_force",
+           "the balanced water force is the moving-ghost rule's, but method.pair_rule = \"" + rule +
+               "\"",
+           "\"legacy\", or \"balanced\" with method.pair_rule = \"moving\"");
     s.criterion_length =
         r.number("criterion_length", non_negative("m (0 = local, the paper)", 10), 0.0);
     s.criterion_at_wall = r.choice("criterion_at", {"particle", "wall"}, "particle") == "wall";

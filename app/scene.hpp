@@ -104,6 +104,9 @@ struct scene_spec {
   /// K_Ic of the crack tips, Pa m^0.5 (core/tip_pass.hpp; contact only); 0 = off (the criterion
   /// alone, as the paper).
   double tip_toughness = 0;
+  /// [method] water_force = "balanced": moving ghosts' water force that leaves a uniform in-situ
+  /// stress in equilibrium (iksph::water_force::balanced); false: "legacy" (the default).
+  bool balanced_water_force = false;
   /// l_c, m: the criterion on the stress averaged over l_c (fracture/regularised.hpp); 0 =
   /// local (the paper). Physical: not rescaled by apply_resolution.
   double criterion_length = 0;

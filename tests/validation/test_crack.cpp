@@ -29,18 +29,23 @@ struct shielded_rule : water_loaded {
 struct moving_rule : water_loaded {  // moving ghosts with shielding: the opening rule
   using pair_rule = iksph::extrapolated_pair_rule<double, true>;
 };
+/// The moving rule's water force set to `water_force::balanced` (interaction/pair_rule.hpp).
+void balanced(iksph::stepper<moving_rule>::policies& pol) {
+  pol.pair_rule = iksph::extrapolated_pair_rule<double, true>(0.45, iksph::water_force::balanced);
+}
 struct contact_rule : moving_rule {  // open cracks: the opening rule's ghosts
   using contact = iksph::coulomb_contact<2>;
 };
 
-template <class Config>
-iksph::cases::crack_result run(const char* name, int cells, std::size_t max_steps = 20000,
-                               double cfl = 0.3) {
+template <class Config, class Configure = void (*)(typename iksph::stepper<Config>::policies&)>
+iksph::cases::crack_result run(
+    const char* name, int cells, std::size_t max_steps = 20000, double cfl = 0.3,
+    Configure configure = [](typename iksph::stepper<Config>::policies&) {}) {
   iksph::cases::crack_parameters prm;
   prm.cells_per_half_length = cells;
   prm.max_steps = max_steps;
   prm.cfl = cfl;
-  const auto r = iksph::cases::run_crack<Config>(prm);
+  const auto r = iksph::cases::run_crack<Config>(prm, configure);
   std::printf(
       "crack, %-8s rule, a/dx = %2d: %5zu particles, %5zu steps (%s), %5.1f s: s1 rel. L2 %.4f "
       "(fixed region %.4f), opening vs Sneddon %.4f (vs exact jump at +-dx %.4f), "
@@ -157,6 +162,64 @@ TEST_CASE("Pressurised crack: the opening rule (moving ghosts + shielding) again
   }
   CHECK(m10.error_s1 < m5.error_s1);
   CHECK(m10.error_opening < m5.error_opening);
+}
+
+// The balanced water force (water_force::balanced) on the same crack. It leaves -p I in
+// equilibrium, so the crack opens as the same band, dry, under a remote tension of the net
+// pressure: the free face's discretisation is what is measured. The band is a slot dx thick,
+// which opens more than Sneddon's crack by O(dx / a) (an elliptic slot of half-thickness dx / 2
+// by 1 + dx / (4 a) at its centre: 1.05, 1.025 at a/dx 5, 10). Measured (docs/validation.md,
+// "Slit opening under confinement"): opening 13.8% (a/dx 5), 6.5% (10), 2.4% (20, not a test),
+// centre 1.111, 1.047, 1.014. Asserted: the error falls at order 0.8 or more (measured 1.08),
+// under 8% at a/dx 10, the centre between 1 and 1.15.
+TEST_CASE("Pressurised crack, balanced water force: the opening converges to Sneddon",
+          "[validation][crack]") {
+  const auto b5 = run<moving_rule>("balanced", 5, 20000, 0.2, balanced);
+  const auto b10 = run<moving_rule>("balanced", 10, 20000, 0.2, balanced);
+  for (const auto* r : {&b5, &b10}) {
+    CHECK(r->settled);
+    CHECK(r->failures == 0);
+    CHECK(r->opening_ratio_centre > 1.0);
+    CHECK(r->opening_ratio_centre < 1.15);
+  }
+  CHECK(b10.error_opening < 0.08);
+  CHECK(std::log2(b5.error_opening / b10.error_opening) > 0.8);
+}
+
+// The opening depends on the net pressure p - sigma_y alone: the crack at a net 4 MPa, with no
+// remote stress and with 10 MPa on both sides (p = 14 MPa), must open as wide (a/dx 10, CFL 0.2).
+// Measured (docs/validation.md, "Slit opening under confinement"): with the balanced force the
+// centre opening is 1.0173 / 0.9977 of Sneddon, ratio 0.981 (what the settling leaves of two
+// runs); bound 3%. The legacy force leaves the face rows a closing load of about 8% of the
+// in-situ stress: 0.944 / 0.747, ratio 0.79. Asserted as a fact of that force (bound 0.9), so
+// that a change to it shows.
+TEST_CASE("Pressurised crack under confinement: the balanced force opens it by the net pressure",
+          "[validation][crack]") {
+  auto held = [](double confining) {
+    iksph::cases::crack_parameters prm;
+    prm.cells_per_half_length = 10;
+    prm.cfl = 0.2;
+    prm.sx = prm.sy = confining;
+    prm.pressure = confining + 4e6;
+    return prm;
+  };
+  const auto unconfined = iksph::cases::run_crack<moving_rule>(held(0), balanced);
+  const auto confined = iksph::cases::run_crack<moving_rule>(held(10e6), balanced);
+  const auto legacy_free = iksph::cases::run_crack<moving_rule>(held(0));
+  const auto legacy = iksph::cases::run_crack<moving_rule>(held(10e6));
+  const double ratio = confined.opening_ratio_centre / unconfined.opening_ratio_centre;
+  const double legacy_ratio = legacy.opening_ratio_centre / legacy_free.opening_ratio_centre;
+  std::printf(
+      "crack at net 4 MPa, a/dx 10, centre opening / Sneddon without / with 10 MPa remote: "
+      "balanced %.4f / %.4f (ratio %.4f, %zu / %zu steps), legacy %.4f / %.4f (ratio %.4f)\n",
+      unconfined.opening_ratio_centre, confined.opening_ratio_centre, ratio, unconfined.steps,
+      confined.steps, legacy_free.opening_ratio_centre, legacy.opening_ratio_centre, legacy_ratio);
+  for (const auto* r : {&unconfined, &confined}) {
+    CHECK(r->settled);
+    CHECK(r->failures == 0);
+  }
+  CHECK(std::abs(ratio - 1) < 0.03);
+  CHECK(legacy_ratio < 0.9);
 }
 
 // With Coulomb contact (contact/coulomb.hpp, as presets::hydrofrac): the one-particle water band

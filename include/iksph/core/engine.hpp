@@ -19,6 +19,7 @@
 #include "iksph/core/stepper_options.hpp"
 #include "iksph/core/tracker.hpp"
 #include "iksph/core/workspace.hpp"
+#include "iksph/interaction/pair_rule.hpp"
 
 namespace iksph {
 
@@ -106,6 +107,10 @@ struct engine {
   static constexpr bool has_contact = has_states && contact_type::enabled;
   /// A per-particle B: the gradient correction, or C_i of moving ghosts.
   static constexpr bool has_b = has_correction || (has_states && pair_rule_type::extrapolates);
+  /// The rule may ask for the water ghosts' pressure moment Q_i in the stored stress (at run
+  /// time: `pol.pair_rule.balances_pressure()`; interaction/pair_rule.hpp, `balanced_ghost_force`).
+  static constexpr bool can_balance_pressure =
+      has_states && pair_rule_type::extrapolates && BalancesPressure<pair_rule_type>;
   /// Pair terms heat the particles (read only when the EOS uses energy).
   static constexpr bool has_heat = has_energy && std::tuple_size_v<terms_type> > 0;
 

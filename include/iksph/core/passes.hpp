@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <tuple>
 
 #include "iksph/base/openmp.hpp"
@@ -29,6 +30,70 @@ template <class E>
   return static_cast<typename E::pair_scalar>(e.pol.kernel.gradient_over_r(std::sqrt(r2)));
 }
 
+/// What neighbour j (the q-th of the row) is to intact i: an ordinary pair, a ghost that
+/// carries nothing (a pair cut by a dry crack), or a ghost at a water pressure (a failed
+/// neighbour - 0 when it is dry - or a pair cut by a water particle, at that particle's pressure).
+enum class ghost_role : std::uint8_t { none, silent, loaded };
+
+template <class E>
+[[nodiscard]] ghost_role ghost_of(const E& e, std::size_t i, index_type j, std::size_t q,
+                                  typename E::scalar_type& pressure) {
+  using S = typename E::scalar_type;
+  if (j < e.ps.n_real && e.frozen(j)) {
+    pressure = e.ps.state[j] == static_cast<std::uint8_t>(particle_state::water)
+                   ? S(e.pol.fluid_loading.pressure_at(j, e.ps.x[j]))
+                   : S(0);
+    return ghost_role::loaded;
+  }
+  if constexpr (E::pair_rule_type::shields) {
+    const std::size_t pair = e.nl.offsets[i] + q;
+    const std::uint8_t w = e.tracker.pair_weights()[pair];
+    if (E::pair_rule_type::loads_across_cut_pairs && w == 2) {  // across a water-filled crack
+      const index_type m = e.tracker.pair_cutters()[pair];
+      pressure = S(e.pol.fluid_loading.pressure_at(m, e.ps.x[m]));
+      return ghost_role::loaded;
+    }
+    if (w != 1) return ghost_role::silent;  // the pair is cut
+  }
+  return ghost_role::none;
+}
+
+/// The ghost of a failed neighbour j, or of a pair cut by a crack, in the row of intact i:
+/// adds its force to `acc` and returns true, or returns false for an ordinary pair.
+template <class E, class Ghost>
+bool add_ghost(const E& e, std::size_t i, index_type j, std::size_t q, const Ghost& g0,
+               typename E::vector_type& acc) {
+  typename E::scalar_type pressure = 0;
+  const ghost_role role = ghost_of(e, i, j, q, pressure);
+  if (role == ghost_role::loaded) {
+    Ghost g = g0;
+    g.pressure = pressure;
+    acc.noalias() += e.ps.mass[j] * e.pol.pair_rule.ghost_force(g);
+  }
+  return role != ghost_role::none;
+}
+
+/// The pressure moment of intact i's water ghosts, Mgp = -sum V_j p_j g_ij dx dx^T (the ghost
+/// moment mg of the velocity-gradient pass, each ghost weighted by its pressure), from the row's
+/// cached kernel gradients.
+template <class E>
+[[nodiscard]] typename E::tensor_type ghost_pressure_moment(const E& e, std::size_t i) {
+  using S = typename E::scalar_type;
+  using V = typename E::vector_type;
+  const std::size_t off = e.nl.offsets[i], len = e.nl.offsets[i + 1] - off;
+  typename E::tensor_type mgp = E::tensor_type::Zero();
+  for (std::size_t q = 0; q < len; ++q) {
+    const S g = static_cast<S>(e.cache.g[off + q]);
+    if (g == 0) continue;  // outside the support
+    const index_type j = e.nl.indices[off + q];
+    S pressure = 0;
+    if (ghost_of(e, i, j, q, pressure) != ghost_role::loaded || pressure == 0) continue;
+    const V dx = e.ps.x[i] - e.ps.x[j];
+    mgp.noalias() -= (e.ws.vol[j] * g * pressure) * dx * dx.transpose();
+  }
+  return mgp;
+}
+
 /// Velocity gradients L (and B) of the real particles from the current positions and velocities;
 /// fills the kernel-gradient cache that the momentum pass at the same positions reads.
 template <class E>
@@ -42,6 +107,11 @@ void velocity_gradient_pass(E& e) {
   const auto failed = [&e](index_type j) { return j < e.ps.n_real && e.frozen(j); };
   constexpr damaged_row_rule rule{rule_type::failed_in_velocity_gradient,
                                   E::has_states && rule_type::extrapolates, E::has_correction};
+  bool balanced = false;  // the pressure moment, allocated on first use
+  if constexpr (E::can_balance_pressure) {
+    balanced = e.pol.pair_rule.balances_pressure();
+    if (balanced) e.ws.q.resize(e.ps.n_real);
+  }
   const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(e.ps.n_real);
   IKSPH_OMP_PARALLEL_FOR
   for (std::ptrdiff_t k = 0; k < nr; ++k) {
@@ -57,6 +127,8 @@ void velocity_gradient_pass(E& e) {
       if constexpr (E::has_states) {
         if (e.frozen(i)) {
           e.ws.l[i].setZero();
+          if constexpr (E::can_balance_pressure)
+            if (balanced) e.ws.q[i].setZero();
           continue;
         }
       }
@@ -76,6 +148,8 @@ void velocity_gradient_pass(E& e) {
     } else {
       e.ws.l[i] = a;
     }
+    if constexpr (E::can_balance_pressure)
+      if (balanced) e.ws.q[i] = ghosts ? T(ghost_pressure_moment(e, i) * e.ws.b[i]) : T::Zero();
   }
   e.cache.valid = true;
 }
@@ -136,34 +210,6 @@ template <class E>
     });
     return ok;
   }
-}
-
-/// The ghost of a failed neighbour j, or of a pair cut by a crack, in the row of intact i:
-/// adds its force to `acc` and returns true, or returns false for an ordinary pair.
-template <class E, class Ghost>
-bool add_ghost(const E& e, std::size_t i, index_type j, std::size_t q, const Ghost& g0,
-               typename E::vector_type& acc) {
-  using S = typename E::scalar_type;
-  if (j < e.ps.n_real && e.frozen(j)) {
-    Ghost g = g0;
-    g.pressure = e.ps.state[j] == static_cast<std::uint8_t>(particle_state::water)
-                     ? S(e.pol.fluid_loading.pressure_at(j, e.ps.x[j]))
-                     : S(0);
-    acc.noalias() += e.ps.mass[j] * e.pol.pair_rule.ghost_force(g);
-    return true;
-  }
-  if constexpr (E::pair_rule_type::shields) {
-    const std::size_t pair = e.nl.offsets[i] + q;
-    const std::uint8_t w = e.tracker.pair_weights()[pair];
-    if (E::pair_rule_type::loads_across_cut_pairs && w == 2) {  // across a water-filled crack
-      Ghost g = g0;  // at the pressure of the water particle that cuts it
-      const index_type m = e.tracker.pair_cutters()[pair];
-      g.pressure = S(e.pol.fluid_loading.pressure_at(m, e.ps.x[m]));
-      acc.noalias() += e.ps.mass[j] * e.pol.pair_rule.ghost_force(g);
-    }
-    if (w != 1) return true;  // the pair is cut
-  }
-  return false;
 }
 
 /// The momentum sum of the row of intact real particle i in the general loop: each neighbour

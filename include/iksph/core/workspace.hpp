@@ -21,6 +21,10 @@ struct workspace {
   std::vector<Scalar> vol;           ///< m / rho of all particles, m^Dim
   std::vector<Scalar> heat;          ///< heating rate of the pair terms (energy EOS only), W/kg
   std::vector<vector_type> x_build;  ///< positions at the last neighbour-list build, m
+  /// Pressure moment Q = Mgp C of real particles (moving ghosts whose rule balances the
+  /// pressure only), Pa: written by the velocity-gradient pass and read into the stored stress
+  /// of the same step; not saved (the stored stress that holds it is).
+  std::vector<tensor_type> q;
 
   /// Visits every array by name (base/hooks.hpp); const: to save, non-const: to restore.
   template <class V>

@@ -43,6 +43,8 @@ struct ghost_pair {
 /// - `P::loads_across_cut_pairs` (bool): a pair cut by a water particle still carries the water
 ///   pressure as a ghost (moving ghosts: the crack's far face is not a neighbour any more);
 /// - `r.ghost_force(g)` -> vector: the acceleration per unit neighbour mass (f = m_j * it).
+/// Optional: `r.balances_pressure()` -> bool (with `extrapolates`): when true the engine adds
+/// Q_i = Mgp_i C_i to the stored stress of i (`balanced_ghost_force` says why).
 /// A new rule is one header with these members: docs/writing-a-policy.md.
 template <class P>
 concept FailedNeighbourRule =
@@ -80,6 +82,28 @@ template <class Vector, class Tensor, class Scalar>
 [[nodiscard]] Vector moving_ghost_force(const ghost_pair<Vector, Tensor, Scalar>& g) {
   const Scalar q = g.pressure / (g.rho_j * g.rho_j);
   return Vector(-q * (g.bi * g.gw));
+}
+
+/// The water force of moving ghosts (`extrapolated_pair_rule`).
+enum class water_force : unsigned char {
+  legacy,   ///< -p C_i grad W (`moving_ghost_force`): iksph's to session 20, the default
+  balanced  ///< -2 p grad W with the pressure moment Q_i (`balanced_ghost_force`)
+};
+
+/// The pressure-balanced moving ghost: the water pushes with f = -2 p / rho_j^2 grad W, and the
+/// engine adds Q_i = Mgp_i C_i to the stored stress of every particle with water ghosts
+/// (Mgp_i = -sum_ghosts V_j p_j g_ij dx dx^T, the ghosts' moment weighted by their pressure;
+/// core/passes.hpp). At a uniform state sigma = -p I in the solid with p in the water, the forces
+/// then cancel to the lattice's own zeroth-order error, -2 p sum_all V_j grad W (the interior's):
+/// Q = p (C - I), so the intact pairs carry (sigma_i C_i + Q_i) + (sigma_j C_j + Q_j) =
+/// -2 p I, and the ghosts the other -2 p. With `moving_ghost_force` they do not cancel: the face
+/// rows are left with -p sum_intact V_j C_j grad W, a closing load proportional to the in-situ
+/// stress (a one-row slit under 10 MPa of confinement opened 0.78 of its unconfined
+/// opening at the same net pressure; docs/validation.md, "Slit opening under confinement").
+template <class Vector, class Tensor, class Scalar>
+[[nodiscard]] Vector balanced_ghost_force(const ghost_pair<Vector, Tensor, Scalar>& g) {
+  const Scalar q = g.pressure / (g.rho_j * g.rho_j);
+  return Vector((-2 * q) * g.gw);
 }
 
 /// The paper's rule, dD_ij = xi_i dW_ij: only the base particle's mark gates
@@ -138,6 +162,9 @@ struct shielded_pair_rule {
 /// particles in front of it, and a water-filled hole carries its wall pressure
 /// (docs/validation.md). With `Shield = true` intact pairs across a failed particle are also cut
 /// (three-point shielding, as `shielded_pair_rule`), which opens a one-particle-wide band.
+/// `force` picks the water force: `water_force::legacy` (the default, `moving_ghost_force`) or
+/// `water_force::balanced` (`balanced_ghost_force`, with the engine's pressure moment), which
+/// balances a uniform in-situ stress.
 template <std::floating_point Scalar = double, bool Shield = false>
 struct extrapolated_pair_rule {
   using scalar_type = Scalar;
@@ -146,11 +173,16 @@ struct extrapolated_pair_rule {
   static constexpr bool shields = Shield;
   static constexpr bool loads_across_cut_pairs = true;
 
-  explicit extrapolated_pair_rule(Scalar radius_over_h = Scalar(0.45)) : k_(radius_over_h) {
+  explicit extrapolated_pair_rule(Scalar radius_over_h = Scalar(0.45),
+                                  water_force force = water_force::legacy)
+      : k_(radius_over_h), force_(force) {
     if (!(radius_over_h > 0 && radius_over_h < 2))
       throw std::invalid_argument("extrapolated_pair_rule: 'radius_over_h' must lie in (0, 2)");
   }
   [[nodiscard]] Scalar shield_radius(Scalar h) const noexcept { return Shield ? k_ * h : 0; }
+  /// Whether the engine adds the water ghosts' pressure moment Q_i to the stored stress (an
+  /// optional member of the slot: a rule without it is taken as false).
+  [[nodiscard]] bool balances_pressure() const noexcept { return force_ == water_force::balanced; }
   /// C_i = (I - Mg_i)^-1 with its eigenvalues clamped at 0.5 (base/bounded_inverse.hpp).
   template <class Tensor>
   [[nodiscard]] Tensor ghost_correction(const Tensor& mg) const {
@@ -159,16 +191,24 @@ struct extrapolated_pair_rule {
   }
   template <class G>
   [[nodiscard]] auto ghost_force(const G& g) const {
-    return moving_ghost_force(g);
+    return force_ == water_force::balanced ? balanced_ghost_force(g) : moving_ghost_force(g);
   }
 
  private:
   Scalar k_;
+  water_force force_;
 };
 
 static_assert(PairRule<paper_pair_rule<double>>);
 static_assert(PairRule<extrapolated_pair_rule<double>>);
 static_assert(PairRule<extrapolated_pair_rule<double, true>>);
 static_assert(PairRule<shielded_pair_rule<double>>);
+
+/// Whether a failed-neighbour rule can ask for the pressure moment Q_i in the stored stress
+/// (it has `r.balances_pressure()`).
+template <class P>
+concept BalancesPressure = requires(const P r) {
+  { r.balances_pressure() } -> std::convertible_to<bool>;
+};
 
 }  // namespace iksph
