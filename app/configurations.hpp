@@ -135,13 +135,14 @@ struct rankine {
 };
 
 // --- Pair rules and contact: [method] pair_rule, contact ----------------------------------------
-// An entry without `contact` has none (contact_type no_contact: failed particles are frozen
-// ghosts, the paper). With contact no neighbour is a ghost and a shielding rule would cut the
-// pairs the contact loads (check_config refuses it): only "paper" has a contact entry for now.
 /// [method] water_force of the moving-ghost entries.
 inline iksph::water_force water_force_of(const scene_spec& s) {
   return s.balanced_water_force ? iksph::water_force::balanced : iksph::water_force::legacy;
 }
+
+// An entry without `contact` has none (contact_type no_contact: failed particles are frozen
+// ghosts, the paper). With contact no neighbour is a ghost and a shielding rule would cut the
+// pairs the contact loads (check_config refuses it): only "paper" has a contact entry for now.
 struct paper {
   static constexpr std::string_view name = "paper";
   using type = iksph::paper_pair_rule<>;
