@@ -424,8 +424,6 @@ class stepper {
   /// Volumes and stored stresses of every particle; the pair terms' `prepare`.
   void refresh_derived() {
     auto& e = e_;
-    bool balanced = false;
-    if constexpr (engine_type::can_balance_pressure) balanced = e.pol.pair_rule.balances_pressure();
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(e.ps.size());
     IKSPH_OMP_PARALLEL_FOR
     for (std::ptrdiff_t k = 0; k < n; ++k) {
@@ -437,13 +435,20 @@ class stepper {
       if constexpr (engine_type::has_b)
         if (i < e.ps.n_real) b = &e.ws.b[i];
       e.ws.s[i] = momentum_type::particle_stress(sigma, rho, b);
-      if constexpr (engine_type::can_balance_pressure)
-        if (balanced && i < e.ps.n_real) e.ws.s[i] += e.ws.q[i] / (rho * rho);
       e.for_each_term([&](auto& term) {
         if constexpr (HasPrepare<std::remove_cvref_t<decltype(term)>, scalar_type, tensor_type>)
           term.prepare(i, sigma, rho);
       });
     }
+    if constexpr (engine_type::can_balance_pressure)
+      if (e.pol.pair_rule.balances_pressure()) {  // the water ghosts' pressure moment Q_i
+        const std::ptrdiff_t nr = static_cast<std::ptrdiff_t>(e.ps.n_real);
+        IKSPH_OMP_PARALLEL_FOR
+        for (std::ptrdiff_t k = 0; k < nr; ++k) {
+          const std::size_t i = static_cast<std::size_t>(k);
+          e.ws.s[i] += e.ws.q[i] / (e.ps.rho[i] * e.ps.rho[i]);
+        }
+      }
   }
 
   /// Continuity, stress and energy of real particle i advanced by dt from its L; the pair
